@@ -1,0 +1,4 @@
+rotorship_add_catch_test(test_case_file
+  SOURCES test_units.cpp test_case_file.cpp
+  LIBS rotorship_case
+  LABELS unit)
