@@ -1,0 +1,69 @@
+#pragma once
+// Actuator-disk rotor source (paper eq. 5):
+//   f(r, psi, z) = f0(r, psi) exp(-k (z - z0)^2)  for r <= R,  0 outside,  k = 1/eps^2.
+// f0 comes from blade-element theory (blade_element.hpp) with the LOCAL CFD
+// velocity at the disk, time-averaged over a blade passage: the disk is cut
+// into radial_stations x azimuth_stations bins; each bin's velocity is the
+// average of the cell velocities weighted by the Gaussian exp(-k z^2) V_i
+// (not a cell-centre value inside a one-cell layer, which overstates the
+// downwash: see issue 4). For a flow that varies linearly through the layer
+// this average is the mid-plane velocity, the velocity momentum theory puts at
+// the disk. A bin's force (Nb dPsi/2pi times the span integral of the section
+// load) is spread over its cells as F_b g_i / sum_b(g V), so the discrete sum
+// returns exactly the intended force (renormalisation). A bin that holds no
+// cell centre (coarse mesh) passes its force to the rest of its annulus, or
+// the nearest non-empty annulus, with one warning that gives the numbers.
+// With DiskLoading::uniform_thrust the disk carries a prescribed thrust,
+// uniform per loaded area (the tail rotor; thrust from the flight simulation).
+
+#include <string>
+#include <vector>
+
+#include "cfd/source/momentum_source.hpp"
+#include "cfd/source/rotor_frame.hpp"
+#include "cfd/source/rotor_loads.hpp"
+#include "cfd/source/rotor_params.hpp"
+#include "cfd/source/rotor_sources.hpp"
+
+namespace rotorship::cfd::source {
+
+/// Discrete integrals of the disk kernel over the cells (tests, mesh checks):
+///   area   = sum_{r<=R} exp(-(z/eps)^2) V_i / (eps sqrt(pi))   -> pi R^2
+///   volume = sum_{r<=R} exp(-(z/eps)^2) V_i                   -> pi R^2 eps sqrt(pi)
+struct DiskIntegrals {
+  double area = 0.0;
+  double volume = 0.0;
+};
+DiskIntegrals disk_discrete_integrals(const CellView& cells, const RotorFrame& frame, double radius, double eps);
+
+class ActuatorDiskSource final : public MomentumSource, public CoupledRotorSource {
+ public:
+  /// Throws std::invalid_argument naming the rotor and the bad value.
+  explicit ActuatorDiskSource(ActuatorDiskParams params);
+
+  std::string name() const override { return m_params.name; }
+  void update(double time) override;
+  void add_force_density(const CellView& cells, std::span<Vec3> force_density) override;
+  /// Flight-simulation thrust, hub and shaft (tail rotor): uniform_thrust only.
+  void set_loads(const protocol::RotorState& state, double time) override;
+  void set_thrust(double thrust) { m_params.thrust = thrust; }
+
+  const RotorLoads& loads() const { return m_loads; }
+  const RotorFrame& frame() const { return m_frame; }
+  const ActuatorDiskParams& params() const { return m_params; }
+  /// Per-bin Gaussian-averaged inflow (m/s, against the thrust) of the last call,
+  /// annulus-major: [j * azimuth_stations + k].
+  const std::vector<double>& bin_inflow() const { return m_bin_inflow; }
+
+ private:
+  void warn(const std::string& message);
+  ActuatorDiskParams m_params;
+  RotorFrame m_frame;
+  Vec3 m_hub0;
+  double m_time = 0.0;
+  RotorLoads m_loads;
+  std::vector<double> m_bin_inflow;
+  bool m_warned_empty = false;
+};
+
+}  // namespace rotorship::cfd::source

@@ -1,0 +1,164 @@
+#include "cfd/source/bemt.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cfd/source/blade_element.hpp"
+
+namespace rotorship::cfd::source {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+void check(const BemtInput& in) {
+  const BladeParams& b = in.blade;
+  if (b.blades < 1) throw std::invalid_argument(fmt::format("bemt: blades = {} (expected >= 1)", b.blades));
+  if (!(b.radius > 0.0)) throw std::invalid_argument(fmt::format("bemt: radius = {} m (expected > 0)", b.radius));
+  if (b.root_cutout < 0.0 || b.root_cutout >= b.radius)
+    throw std::invalid_argument(fmt::format("bemt: root cut-out {} m outside [0, R = {} m)", b.root_cutout, b.radius));
+  if (!(b.chord > 0.0)) throw std::invalid_argument(fmt::format("bemt: chord = {} m (expected > 0)", b.chord));
+  if (!(in.rotor_speed > 0.0))
+    throw std::invalid_argument(fmt::format("bemt: rotor speed = {} rad/s (expected > 0)", in.rotor_speed));
+  if (!(in.density > 0.0)) throw std::invalid_argument(fmt::format("bemt: density = {} (expected > 0)", in.density));
+  if (in.radial_stations < 4 || in.azimuth_stations < 4)
+    throw std::invalid_argument("bemt: need at least 4 radial and 4 azimuth stations");
+}
+
+// Midpoint stations over the loaded span [root cut-out, R].
+double station_radius(const BemtInput& in, int i, double& dr) {
+  dr = (in.blade.radius - in.blade.root_cutout) / in.radial_stations;
+  return in.blade.root_cutout + (i + 0.5) * dr;
+}
+
+BemtResult finish(BemtResult r, const BemtInput& in) {
+  const double R = in.blade.radius, tip = in.rotor_speed * R;
+  const double denom = in.density * pi * R * R * tip * tip;
+  r.ct = r.thrust / denom;
+  r.cq = r.torque / (denom * R);
+  r.power = r.torque * in.rotor_speed;
+  return r;
+}
+
+BemtResult solve_annular(const BemtInput& in) {
+  const BladeParams& b = in.blade;
+  const double omega = in.rotor_speed;
+  BemtResult res;
+  double area_weighted_v = 0.0, area = 0.0;
+  for (int i = 0; i < in.radial_stations; ++i) {
+    double dr = 0.0;
+    const double r = station_radius(in, i, dr);
+    const double u_t = omega * r;
+    // g(v) = Nb dFn/dr - 4 pi rho r |V_c + v| v, decreasing in v: bisection.
+    auto g = [&](double v) {
+      const SectionLoads s = section_loads(b, r, 0.0, u_t, in.axial_velocity + v, in.density);
+      return b.blades * s.normal - 4.0 * pi * in.density * r * std::abs(in.axial_velocity + v) * v;
+    };
+    double lo = -u_t, hi = u_t;
+    if (in.axial_velocity < 0.0) throw std::invalid_argument("bemt: annular model needs V_c >= 0 (hover or climb)");
+    double glo = g(lo);
+    for (int it = 0; it < 200 && hi - lo > 1e-12 * u_t; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const double gm = g(mid);
+      if ((gm > 0.0) == (glo > 0.0)) { lo = mid; glo = gm; } else { hi = mid; }
+    }
+    const double v = 0.5 * (lo + hi);
+    const SectionLoads s = section_loads(b, r, 0.0, u_t, in.axial_velocity + v, in.density);
+    res.thrust += b.blades * s.normal * dr;
+    res.torque += -b.blades * s.lead * r * dr;
+    area_weighted_v += v * 2.0 * pi * r * dr;
+    area += 2.0 * pi * r * dr;
+    res.radius.push_back(r);
+    res.induced_velocity.push_back(v);
+    res.thrust_per_span.push_back(b.blades * s.normal);
+  }
+  res.mean_induced_velocity = area_weighted_v / area;
+  res.iterations = 1;
+  return finish(res, in);
+}
+
+// Blade-element integral over the disk for a given mean induced inflow ratio.
+BemtResult integrate_disk(const BemtInput& in, double lambda_i0, double mu, double lambda_c) {
+  const BladeParams& b = in.blade;
+  const double omega = in.rotor_speed, R = b.radius, tip = omega * R;
+  double kx = 0.0, ky = 0.0;
+  if (in.inflow == InflowModel::drees && mu > 0.0) {
+    const double lambda = lambda_c + lambda_i0;
+    const double chi = std::atan2(mu, lambda);
+    kx = (4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu * mu) / std::sin(chi);
+    ky = -2.0 * mu;
+  }
+  BemtResult res;
+  const int n_psi = in.azimuth_stations;
+  for (int j = 0; j < n_psi; ++j) {
+    const double psi = 2.0 * pi * (j + 0.5) / n_psi;
+    for (int i = 0; i < in.radial_stations; ++i) {
+      double dr = 0.0;
+      const double r = station_radius(in, i, dr);
+      const double x = r / R;
+      const double lambda_i = lambda_i0 * (1.0 + kx * x * std::cos(psi) + ky * x * std::sin(psi));
+      const double u_t = omega * r + mu * tip * std::sin(psi);
+      const double u_p = (lambda_c + lambda_i) * tip;
+      const SectionLoads s = section_loads(b, r, psi, u_t, u_p, in.density);
+      res.thrust += b.blades * s.normal * dr / n_psi;
+      res.torque += -b.blades * s.lead * r * dr / n_psi;
+    }
+  }
+  res.mean_induced_velocity = lambda_i0 * tip;
+  return finish(res, in);
+}
+
+BemtResult solve_global(const BemtInput& in) {
+  const double tip = in.rotor_speed * in.blade.radius;
+  const double mu = in.edgewise_velocity / tip;
+  const double lambda_c = in.axial_velocity / tip;
+  // Fixed point on lambda_i with under-relaxation: lambda_i = CT / (2 sqrt(mu^2 + lambda^2)).
+  double lambda_i = 0.05;
+  for (int it = 1; it <= 500; ++it) {
+    BemtResult r = integrate_disk(in, lambda_i, mu, lambda_c);
+    const double lambda = lambda_c + lambda_i;
+    const double target = r.ct / (2.0 * std::sqrt(mu * mu + lambda * lambda));
+    if (std::abs(target - lambda_i) < 1e-12) {
+      r.iterations = it;
+      return r;
+    }
+    lambda_i += 0.5 * (target - lambda_i);
+    if (!(lambda_i > 0.0)) lambda_i = 1e-6;
+  }
+  throw std::runtime_error(fmt::format("bemt: uniform inflow did not converge (mu = {:.4g})", mu));
+}
+
+}  // namespace
+
+BemtResult solve_bemt(const BemtInput& input) {
+  check(input);
+  if (input.inflow == InflowModel::annular) {
+    if (input.edgewise_velocity != 0.0 || input.blade.cyclic_cos != 0.0 || input.blade.cyclic_sin != 0.0)
+      throw std::invalid_argument("bemt: the annular model is axisymmetric (no edgewise flow, no cyclic); use uniform or drees");
+    return solve_annular(input);
+  }
+  return solve_global(input);
+}
+
+double chord_for_thrust_coefficient(BemtInput input, double target_ct, double chord_min, double chord_max) {
+  auto ct_of = [&](double c) {
+    input.blade.chord = c;
+    return solve_bemt(input).ct - target_ct;
+  };
+  double lo = chord_min, hi = chord_max;
+  double flo = ct_of(lo), fhi = ct_of(hi);
+  if ((flo > 0.0) == (fhi > 0.0))
+    throw std::invalid_argument(fmt::format("bemt: CT = {} not bracketed by chords [{}, {}] m (CT - target: {}, {})",
+                                            target_ct, chord_min, chord_max, flo, fhi));
+  for (int it = 0; it < 100 && hi - lo > 1e-10; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double fm = ct_of(mid);
+    if ((fm > 0.0) == (flo > 0.0)) { lo = mid; flo = fm; } else { hi = mid; }
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace rotorship::cfd::source

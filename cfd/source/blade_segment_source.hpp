@@ -1,0 +1,54 @@
+#pragma once
+// Blade-segment rotor source (paper eq. 6): each segment's force F (N, on the
+// air, from the flight simulation) spread with a normalised 3-D Gaussian
+//   eta(d) = exp(-k d^2),  k = ln(100) / c^2   (1 % of the peak one chord c away)
+//   f_i = F eta(d_i) / sum_j eta(d_j) V_j       (sum over the cells of ALL ranks)
+// so that sum_i f_i V_i = F to round-off on any mesh (per-segment renormalisation).
+// The continuous kernel's normalisation (k/pi)^(3/2) cancels in the ratio.
+// Between exchanges the segments (positions and force vectors) are swept round
+// the shaft through the hub at the rotor speed,
+//   angle(t) = sense * Omega * (t - t_n)    (right-handed about the shaft axis),
+// instead of jumping 15 deg per 0.01 s exchange. A warning with the numbers is
+// given once when the cells near a segment are coarse against the chord.
+
+#include <string>
+#include <vector>
+
+#include "cfd/source/momentum_source.hpp"
+#include "cfd/source/rotor_frame.hpp"
+#include "cfd/source/rotor_loads.hpp"
+#include "cfd/source/rotor_params.hpp"
+#include "cfd/source/rotor_sources.hpp"
+
+namespace rotorship::cfd::source {
+
+/// k of eq. 6 for chord c: exp(-k c^2) = 0.01.
+double segment_kernel_k(double chord);
+
+class BladeSegmentSource final : public MomentumSource, public CoupledRotorSource {
+ public:
+  explicit BladeSegmentSource(BladeSegmentParams params);
+
+  std::string name() const override { return m_params.name; }
+  void update(double time) override;
+  void add_force_density(const CellView& cells, std::span<Vec3> force_density) override;
+  /// Loads valid at time t; update(t') then sweeps them by sense Omega (t' - t).
+  void set_loads(const protocol::RotorState& state, double time) override;
+
+  const RotorLoads& loads() const { return m_loads; }
+  /// Segment positions / forces at the last update (Earth frame).
+  const std::vector<protocol::BladeSegmentLoad>& current_segments() const { return m_current; }
+
+ private:
+  void warn(const std::string& message);
+  BladeSegmentParams m_params;
+  protocol::RotorState m_state;
+  double m_state_time = 0.0;
+  double m_time = 0.0;
+  bool m_has_loads = false;
+  std::vector<protocol::BladeSegmentLoad> m_current;
+  RotorLoads m_loads;
+  bool m_warned_coarse = false;
+};
+
+}  // namespace rotorship::cfd::source
