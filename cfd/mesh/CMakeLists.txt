@@ -1,5 +1,21 @@
+# rotorship_cfd_mesh: the CFD's meshes. Readers/writer of Gmsh files, checks,
+# statistics, generation with the Gmsh API, and (with the case-file reader
+# rotorship_case) the case keys, the mesh cache and the rotorship-mesh tool.
 add_library(rotorship_cfd_mesh
   box_mesh.cpp
+  gmsh_reader.cpp
+  gmsh_writer.cpp
+  mesh_check.cpp
+  mesh_stats.cpp
+  mesh_generator.cpp
 )
 target_include_directories(rotorship_cfd_mesh PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotorship_cfd_mesh PUBLIC rotorship_coupling)
+target_link_libraries(rotorship_cfd_mesh PUBLIC rotorship_coupling PRIVATE Gmsh::Gmsh)
+
+if(TARGET rotorship_case)
+  target_sources(rotorship_cfd_mesh PRIVATE mesh_keys.cpp mesh_cache.cpp)
+  target_link_libraries(rotorship_cfd_mesh PUBLIC rotorship_case PRIVATE spdlog::spdlog)
+
+  add_executable(rotorship-mesh app/rotorship_mesh.cpp)
+  target_link_libraries(rotorship-mesh PRIVATE rotorship_cfd_mesh rotorship_case CLI11::CLI11 yaml-cpp spdlog::spdlog)
+endif()

@@ -1,0 +1,93 @@
+// rotorship-mesh CASE.yaml [--out FILE] [--cache DIR] [--threads N] [--ascii]
+// Generates (or reads, or takes from the cache) a case's CFD mesh, checks it
+// and prints its statistics: cells, nodes, faces and area per boundary group,
+// cell size range, worst quality.
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cfd/mesh/gmsh_writer.hpp"
+#include "cfd/mesh/mesh_cache.hpp"
+#include "cfd/mesh/mesh_check.hpp"
+#include "cfd/mesh/mesh_keys.hpp"
+#include "cfd/mesh/mesh_stats.hpp"
+#include "coupling/case/common_keys.hpp"
+
+namespace mesh = rotorship::cfd::mesh;
+namespace casefile = rotorship::casefile;
+
+namespace {
+
+/// The mesh keys, the common keys, and every other section of this case
+/// accepted unchecked: the tool checks only what it reads; rotorship-cfd and
+/// rotorship-flightsim check the rest.
+casefile::Schema mesh_tool_schema(const std::filesystem::path& case_file) {
+  casefile::Schema s;
+  casefile::declare_common_keys(s);
+  mesh::declare_cfd_mesh_keys(s);
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(case_file.string());
+  } catch (const std::exception&) {
+    return s;  // CaseFile::load reports the syntax error with its line
+  }
+  if (!doc.IsMap()) return s;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    const std::string top = it->first.Scalar();
+    if (top == "cfd" && it->second.IsMap()) {
+      for (auto jt = it->second.begin(); jt != it->second.end(); ++jt) {
+        const std::string key = jt->first.Scalar();
+        if (key != "mesh" && key != "domain" && key != "boxes") s.section_owned_elsewhere("cfd." + key, "read by rotorship-cfd");
+      }
+    } else if (top != "case" && top != "atmosphere" && top != "wind" && top != "coupling" && top != "cfd") {
+      s.section_owned_elsewhere(top, "read by another part of rotorship");
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Generate, cache and check the CFD mesh of a rotorship case"};
+  std::string case_file, out, cache_dir = "mesh-cache";
+  int threads = 1;
+  bool ascii = false;
+  app.add_option("case", case_file, "case file (YAML)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out, "also write the mesh to this file (MSH 4.1)");
+  app.add_option("--cache", cache_dir, "directory of cached generated meshes")->capture_default_str();
+  app.add_option("--threads", threads, "Gmsh threads (HXT)")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_flag("--ascii", ascii, "write --out as ASCII instead of binary");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const casefile::Schema schema = mesh_tool_schema(case_file);
+    const casefile::CaseFile c = casefile::CaseFile::load(case_file, schema);
+    const auto t0 = std::chrono::steady_clock::now();
+    mesh::MeshSource source;
+    const mesh::TetMesh m = mesh::load_case_mesh(c, cache_dir, &source, threads);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("mesh: %s (%s, %.2f s)\n", source.file.string().c_str(),
+                source.cache_hit ? "cache hit" : source.generated ? "generated" : "read", seconds);
+    if (!out.empty()) {
+      mesh::write_gmsh(m, out, ascii ? mesh::MshEncoding::ascii : mesh::MshEncoding::binary);
+      std::printf("wrote %s\n", out.c_str());
+    }
+    std::printf("%s", mesh::mesh_stats(m).to_string().c_str());
+    const mesh::MeshCheck check = mesh::check_mesh(m, m.group_names);
+    if (!check.ok()) {
+      std::fprintf(stderr, "%s\n", check.report(source.file.string()).c_str());
+      return 2;
+    }
+    std::printf("check: ok (orientation, volumes, manifold, every boundary face in one group)\n");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorship-mesh: %s\n", e.what());
+    return 1;
+  }
+}

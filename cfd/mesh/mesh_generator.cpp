@@ -1,0 +1,308 @@
+#include "mesh_generator.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "tet_geometry.hpp"
+
+namespace rotorship::cfd::mesh {
+namespace {
+
+const char* const side_names[] = {"ground", "south", "north", "west", "east", "top"};
+
+/// Gmsh's global state for the duration of one generation.
+class GmshSession {
+ public:
+  explicit GmshSession(int threads) {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 2);
+    gmsh::option::setNumber("General.NumThreads", threads);
+    gmsh::option::setNumber("Mesh.MaxNumThreads1D", threads);
+    gmsh::option::setNumber("Mesh.MaxNumThreads2D", threads);
+    gmsh::option::setNumber("Mesh.MaxNumThreads3D", threads);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+double box_distance(const RefinementBox& b, const Point& p) {
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::abs(p[k] - b.center[k]) - b.half_size[k];
+    if (e > 0.0) d2 += e * e;
+  }
+  return std::sqrt(d2);
+}
+
+bool inside_ground_box(const GroundBox& b, const Point& p) {
+  return p[0] > b.x_min && p[0] < b.x_max && p[1] > b.y_min && p[1] < b.y_max && p[2] > -b.height && p[2] < 0.0;
+}
+
+/// Breakpoints of one axis for the quadrature, each interval cut in pieces no
+/// longer than `step`.
+std::vector<double> axis_points(std::vector<double> breaks, double lo, double hi, double step) {
+  breaks.push_back(lo);
+  breaks.push_back(hi);
+  for (auto& b : breaks) b = std::clamp(b, lo, hi);
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  std::vector<double> out{breaks.front()};
+  for (std::size_t i = 1; i < breaks.size(); ++i) {
+    const double a = breaks[i - 1], b = breaks[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a) / step)));
+    for (int k = 1; k <= n; ++k) out.push_back(a + (b - a) * k / n);
+  }
+  return out;
+}
+
+[[noreturn]] void gmsh_failed(const std::string& stage, const std::string& what) {
+  std::string last;
+  try {
+    gmsh::logger::getLastError(last);
+  } catch (...) {
+  }
+  throw std::runtime_error("generate_mesh: Gmsh failed while " + stage + ": " + what +
+                           (last.empty() ? "" : " (Gmsh: " + last + ")"));
+}
+
+struct Pass {
+  TetMesh mesh;
+  double seconds_3d = 0.0;
+};
+
+Pass mesh_once(const MeshGenSpec& s, double scale) {
+  GmshSession session(std::max(1, s.threads));
+  std::string stage = "building the geometry";
+  Pass pass;
+  try {
+    namespace occ = gmsh::model::occ;
+    gmsh::model::add("rotorship");
+    const int domain = occ::addBox(s.x_min, s.y_min, -s.height, s.x_max - s.x_min, s.y_max - s.y_min, s.height);
+    gmsh::vectorpair tools;
+    for (const auto& b : s.boxes)
+      tools.push_back({3, occ::addBox(b.x_min, b.y_min, -b.height, b.x_max - b.x_min, b.y_max - b.y_min, b.height)});
+    if (!tools.empty()) {
+      gmsh::vectorpair out;
+      std::vector<gmsh::vectorpair> map;
+      occ::cut({{3, domain}}, tools, out, map);
+      if (out.size() != 1)
+        throw std::runtime_error("the boolean cut left " + std::to_string(out.size()) + " volumes, expected 1");
+    }
+    occ::synchronize();
+
+    // Name each surface by where it lies.
+    stage = "naming the boundary surfaces";
+    const double tol = 1e-6 * std::max({s.x_max - s.x_min, s.y_max - s.y_min, s.height});
+    auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
+    std::map<std::string, std::vector<int>> groups;
+    gmsh::vectorpair surfaces;
+    gmsh::model::getEntities(surfaces, 2);
+    for (const auto& [dim, tag] : surfaces) {
+      double x0, y0, z0, x1, y1, z1;
+      gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+      std::string name;
+      if (near(z0, 0.0) && near(z1, 0.0)) name = "ground";
+      else if (near(z0, -s.height) && near(z1, -s.height)) name = "top";
+      else if (near(x0, s.x_min) && near(x1, s.x_min)) name = "south";
+      else if (near(x0, s.x_max) && near(x1, s.x_max)) name = "north";
+      else if (near(y0, s.y_min) && near(y1, s.y_min)) name = "west";
+      else if (near(y0, s.y_max) && near(y1, s.y_max)) name = "east";
+      else
+        for (const auto& b : s.boxes)
+          if (x0 >= b.x_min - tol && x1 <= b.x_max + tol && y0 >= b.y_min - tol && y1 <= b.y_max + tol &&
+              z0 >= -b.height - tol && z1 <= tol) {
+            name = b.group;
+            break;
+          }
+      if (name.empty())
+        throw std::runtime_error("surface " + std::to_string(tag) + " (bounding box x " + std::to_string(x0) + ".." +
+                                 std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1) +
+                                 ", z " + std::to_string(z0) + ".." + std::to_string(z1) +
+                                 " m) is on no domain side and no box");
+      groups[name].push_back(tag);
+    }
+    std::vector<std::string> order{"ground"};
+    for (const auto& b : s.boxes)
+      if (std::find(order.begin(), order.end(), b.group) == order.end()) order.push_back(b.group);
+    for (const char* n : {"south", "north", "west", "east", "top"}) order.push_back(n);
+    std::vector<std::pair<std::string, int>> physical;
+    for (const auto& name : order) {
+      const auto it = groups.find(name);
+      if (it == groups.end()) continue;
+      const int p = gmsh::model::addPhysicalGroup(2, it->second);
+      gmsh::model::setPhysicalName(2, p, name);
+      physical.emplace_back(name, p);
+    }
+    gmsh::vectorpair volumes;
+    gmsh::model::getEntities(volumes, 3);
+    std::vector<int> vtags;
+    for (const auto& v : volumes) vtags.push_back(v.second);
+    gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, vtags), "fluid");
+
+    // Sizes only from target_size (scaled).
+    stage = "meshing";
+    double finest = s.cell_size;
+    for (const auto& r : s.refinements) finest = std::min(finest, r.cell_size);
+    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * scale * finest);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", scale * s.cell_size);
+    gmsh::option::setNumber("Mesh.Algorithm3D", s.algorithm == Algorithm3D::hxt ? 10 : 1);
+    gmsh::model::mesh::setSizeCallback(
+        [&s, scale](int, int, double x, double y, double z) { return scale * target_size(s, {x, y, z}); });
+    gmsh::model::mesh::generate(2);
+    const auto t0 = std::chrono::steady_clock::now();
+    gmsh::model::mesh::generate(3);
+    pass.seconds_3d = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    // Hand-over: nodes renumbered 0-based in tag order, cells oriented positive.
+    stage = "reading the mesh back";
+    std::vector<std::size_t> node_tags;
+    std::vector<double> coord, param;
+    gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, false, false);
+    std::size_t max_tag = 0;
+    for (auto t : node_tags) max_tag = std::max(max_tag, t);
+    std::vector<std::int64_t> index(max_tag + 1, -1);
+    TetMesh& m = pass.mesh;
+    m.nodes.resize(node_tags.size());
+    for (std::size_t i = 0; i < node_tags.size(); ++i) {
+      index[node_tags[i]] = static_cast<std::int64_t>(i);
+      m.nodes[i] = {coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]};
+    }
+    // getElementsByType fills vectors only when they are empty (it preallocates for tasks).
+    std::vector<std::size_t> elem_tags, elem_nodes;
+    gmsh::model::mesh::getElementsByType(4, elem_tags, elem_nodes);
+    m.tets.resize(elem_tags.size());
+    for (std::size_t e = 0; e < elem_tags.size(); ++e) {
+      auto& t = m.tets[e];
+      for (int k = 0; k < 4; ++k) t[k] = index[elem_nodes[4 * e + k]];
+      if (signed_volume6(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]], m.nodes[t[3]]) < 0.0) std::swap(t[2], t[3]);
+    }
+    for (const auto& [name, p] : physical) {
+      const int g = static_cast<int>(m.group_names.size());
+      m.group_names.push_back(name);
+      std::vector<int> entities;
+      gmsh::model::getEntitiesForPhysicalGroup(2, p, entities);
+      for (int e : entities) {
+        elem_tags.clear();
+        elem_nodes.clear();
+        gmsh::model::mesh::getElementsByType(2, elem_tags, elem_nodes, e);
+        for (std::size_t f = 0; f < elem_tags.size(); ++f) {
+          m.boundary_faces.push_back({index[elem_nodes[3 * f]], index[elem_nodes[3 * f + 1]], index[elem_nodes[3 * f + 2]]});
+          m.boundary_face_group.push_back(g);
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    gmsh_failed(stage, e.what());
+  } catch (const std::string& e) {
+    gmsh_failed(stage, e);
+  } catch (...) {
+    gmsh_failed(stage, "unknown error");
+  }
+  if (pass.mesh.tets.empty()) gmsh_failed("meshing", "no tetrahedra were produced");
+  return pass;
+}
+
+}  // namespace
+
+void validate(const MeshGenSpec& s) {
+  auto bad = [](const std::string& m) { throw std::invalid_argument("mesh generation: " + m); };
+  if (!(s.x_max > s.x_min)) bad("domain x: max must exceed min");
+  if (!(s.y_max > s.y_min)) bad("domain y: max must exceed min");
+  if (!(s.height > 0.0)) bad("domain height must be > 0");
+  if (!(s.cell_size > 0.0)) bad("cell_size must be > 0");
+  if (!(s.size_gradient > 0.0)) bad("size_gradient must be > 0");
+  if (s.target_cells < 0) bad("target_cells must be >= 0");
+  if (s.threads < 1) bad("threads must be >= 1");
+  for (std::size_t i = 0; i < s.boxes.size(); ++i) {
+    const auto& b = s.boxes[i];
+    const std::string id = "box " + std::to_string(i) + " ('" + b.group + "')";
+    if (b.group.empty()) bad(id + ": group name is empty");
+    for (const char* n : side_names)
+      if (b.group == n) bad(id + ": group name '" + b.group + "' is reserved for a side of the domain");
+    if (!(b.x_max > b.x_min) || !(b.y_max > b.y_min) || !(b.height > 0.0)) bad(id + ": extent must be positive");
+    if (!(b.x_min > s.x_min && b.x_max < s.x_max && b.y_min > s.y_min && b.y_max < s.y_max && b.height < s.height))
+      bad(id + ": must lie strictly inside the domain (off its sides and below its top)");
+  }
+  for (std::size_t i = 0; i < s.refinements.size(); ++i) {
+    const auto& r = s.refinements[i];
+    const std::string id = "refinement " + std::to_string(i);
+    if (!(r.cell_size > 0.0)) bad(id + ": cell_size must be > 0");
+    if (r.cell_size > s.cell_size) bad(id + ": cell_size is larger than the far-field cell_size");
+    for (double h : r.half_size)
+      if (!(h >= 0.0)) bad(id + ": half_size must be >= 0");
+  }
+}
+
+double target_size(const MeshGenSpec& s, const Point& p) {
+  double h = s.cell_size;
+  for (const auto& r : s.refinements) {
+    const double d = box_distance(r, p);
+    const double t = (s.cell_size - r.cell_size) / s.size_gradient;
+    if (d < t) h = std::min(h, r.cell_size + (s.cell_size - r.cell_size) * d / t);
+  }
+  return h;
+}
+
+double tet_volume_factor(Algorithm3D algorithm) { return algorithm == Algorithm3D::hxt ? 0.25 : 0.22; }
+
+double estimate_cells(const MeshGenSpec& s) {
+  std::array<std::vector<double>, 3> breaks;
+  for (const auto& b : s.boxes) {
+    breaks[0].insert(breaks[0].end(), {b.x_min, b.x_max});
+    breaks[1].insert(breaks[1].end(), {b.y_min, b.y_max});
+    breaks[2].push_back(-b.height);
+  }
+  for (const auto& r : s.refinements) {
+    const double t = (s.cell_size - r.cell_size) / s.size_gradient;
+    for (int k = 0; k < 3; ++k)
+      breaks[k].insert(breaks[k].end(), {r.center[k] - r.half_size[k], r.center[k] + r.half_size[k],
+                                         r.center[k] - r.half_size[k] - t, r.center[k] + r.half_size[k] + t});
+  }
+  const double lo[3] = {s.x_min, s.y_min, -s.height}, hi[3] = {s.x_max, s.y_max, 0.0};
+  std::array<std::vector<double>, 3> ax;
+  for (int k = 0; k < 3; ++k) ax[k] = axis_points(breaks[k], lo[k], hi[k], (hi[k] - lo[k]) / 96.0);
+  const double kf = tet_volume_factor(s.algorithm);
+  double n = 0.0;
+  for (std::size_t i = 1; i < ax[0].size(); ++i)
+    for (std::size_t j = 1; j < ax[1].size(); ++j)
+      for (std::size_t k = 1; k < ax[2].size(); ++k) {
+        const Point c{0.5 * (ax[0][i] + ax[0][i - 1]), 0.5 * (ax[1][j] + ax[1][j - 1]), 0.5 * (ax[2][k] + ax[2][k - 1])};
+        bool solid = false;
+        for (const auto& b : s.boxes) solid = solid || inside_ground_box(b, c);
+        if (solid) continue;
+        const double h = target_size(s, c);
+        n += (ax[0][i] - ax[0][i - 1]) * (ax[1][j] - ax[1][j - 1]) * (ax[2][k] - ax[2][k - 1]) / (kf * h * h * h);
+      }
+  return n;
+}
+
+TetMesh generate_mesh(const MeshGenSpec& spec, MeshGenReport* report) {
+  validate(spec);
+  MeshGenReport r;
+  if (spec.target_cells > 0) r.size_scale = std::cbrt(estimate_cells(spec) / static_cast<double>(spec.target_cells));
+  Pass pass = mesh_once(spec, r.size_scale);
+  if (spec.target_cells > 0) {
+    const double ratio = static_cast<double>(pass.mesh.tets.size()) / static_cast<double>(spec.target_cells);
+    if (ratio > 1.2 || ratio < 1.0 / 1.2) {
+      r.size_scale *= std::cbrt(ratio);
+      pass = mesh_once(spec, r.size_scale);
+      r.passes = 2;
+    }
+  }
+  r.seconds_3d = pass.seconds_3d;
+  if (report) *report = r;
+  return std::move(pass.mesh);
+}
+
+}  // namespace rotorship::cfd::mesh

@@ -1,0 +1,94 @@
+#pragma once
+// Generation of a case's tetrahedral mesh with the Gmsh C++ API (Gmsh 4.8):
+// a box domain over the ground plane, boxes standing on the ground cut out of
+// it (OpenCASCADE boolean difference), and a mesh size that is the far-field
+// size everywhere except in refinement boxes, where it is the box's size,
+// blended linearly to the far-field size over a layer outside each box.
+//
+// Earth frame: x North, y East, z DOWN. The ground is z = 0, the air is z < 0
+// and the top of the domain is z = -height. Physical groups (boundary faces):
+//   "ground" (z = 0), each box's group (e.g. "hangar"), the domain sides
+//   "south" (x min), "north" (x max), "west" (y min), "east" (y max), and "top"
+//   (z = -height).
+//
+// Gmsh has one global state: generate_mesh initialises and finalises it, so it
+// must not be called while other code holds Gmsh open, nor from two threads.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tet_mesh.hpp"
+
+namespace rotorship::cfd::mesh {
+
+enum class Algorithm3D { hxt, delaunay };
+
+/// A box standing on the ground: x in [x_min, x_max], y in [y_min, y_max],
+/// z in [-height, 0].
+struct GroundBox {
+  std::string group;  ///< physical-group name of its faces (several boxes may share one)
+  double x_min = 0.0, x_max = 0.0;  ///< m
+  double y_min = 0.0, y_max = 0.0;  ///< m
+  double height = 0.0;              ///< m
+};
+
+/// A region of finer cells: |x_d - center_d| <= half_size_d.
+struct RefinementBox {
+  Point center{0.0, 0.0, 0.0};     ///< m, Earth frame (z down: above ground is z < 0)
+  Point half_size{0.0, 0.0, 0.0};  ///< m
+  double cell_size = 0.0;          ///< m
+};
+
+struct MeshGenSpec {
+  double x_min = 0.0, x_max = 0.0;  ///< m, domain extent North-South
+  double y_min = 0.0, y_max = 0.0;  ///< m, domain extent East-West
+  double height = 0.0;              ///< m, domain top at z = -height
+  double cell_size = 0.0;           ///< m, far-field target edge length
+  /// Growth of the size away from a refinement box, d(size)/d(distance): the
+  /// blend layer of a box is (cell_size - box.cell_size) / size_gradient thick.
+  double size_gradient = 0.2;
+  std::vector<GroundBox> boxes;
+  std::vector<RefinementBox> refinements;
+  /// If > 0, all sizes are scaled by one factor so that the mesh has about
+  /// this many cells (within 25 %: see generate_mesh).
+  std::int64_t target_cells = 0;
+  Algorithm3D algorithm = Algorithm3D::hxt;
+  int threads = 1;  ///< Gmsh threads (HXT is parallel; Delaunay is not)
+};
+
+/// Throws std::invalid_argument naming the field when the spec is inconsistent
+/// (box outside the domain, sizes not positive, group name that is a side's).
+void validate(const MeshGenSpec& spec);
+
+/// Target edge length (m) at point p for the unscaled spec: the minimum over
+/// the far-field size and each refinement box's size at p,
+///   h_i(p) = cell_i + (far - cell_i) d_i(p) / t_i  for d_i < t_i (far beyond),
+/// where d_i is the Euclidean distance from p to box i (0 inside) and
+/// t_i = (far - cell_i) / size_gradient its blend layer.
+double target_size(const MeshGenSpec& spec, const Point& p);
+
+/// Estimated cell count of the unscaled spec: N = integral over the fluid of
+/// dV / (k h^3), k = tet_volume_factor(spec.algorithm) (midpoint rule on a
+/// tensor lattice whose planes include every box and blend-layer face).
+double estimate_cells(const MeshGenSpec& spec);
+
+/// Mean cell volume of Gmsh 4.8's tets per h^3 for a target edge h, measured
+/// on uniform boxes of 10^4-2x10^5 cells: HXT 0.25, Delaunay 0.22 (a regular
+/// tet would give 1/(6 sqrt 2) = 0.118). tests/unit/cfd_mesh checks it.
+double tet_volume_factor(Algorithm3D algorithm);
+
+/// What generation did: the size scale used and how many meshing passes.
+struct MeshGenReport {
+  double size_scale = 1.0;
+  int passes = 1;
+  double seconds_3d = 0.0;  ///< wall time of the last 3-D meshing pass
+};
+
+/// Generates the mesh. With target_cells, the sizes are first scaled by
+/// (estimate/target)^(1/3); if the mesh then misses the target by more than
+/// 20 %, the scale is corrected by (cells/target)^(1/3) and it is meshed once
+/// more. Throws std::runtime_error with Gmsh's message on failure.
+TetMesh generate_mesh(const MeshGenSpec& spec, MeshGenReport* report = nullptr);
+
+}  // namespace rotorship::cfd::mesh
