@@ -1,0 +1,37 @@
+#pragma once
+// Whole-file writes that a reader sees complete or not at all, and reads of
+// files that may not exist yet.
+//
+// A file `name` in `dir` is written as `dir/.<name>.<host>.<pid>.tmp`, closed,
+// then rename(2)d over `dir/<name>` (POSIX rename is atomic within one file
+// system: a reader opens either the old inode or the new one; on Linux file
+// systems that offer it, renameat2(RENAME_EXCHANGE) swaps the two names
+// atomically instead, then the old content is unlinked). The temporary
+// lies in the same directory, so the rename never crosses file systems. No
+// fsync: the guarantee is against a crashed or killed writer, not against a
+// power cut (see coupling/PROTOCOL.md).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rotorship::protocol {
+
+/// The temporary name used for `name`: ".<name>.<host>.<pid>.tmp".
+std::string temporary_name(std::string_view name);
+
+/// Writes `bytes` to dir/name atomically. Throws ProtocolError naming the file
+/// and the errno text on any failure (and removes the temporary).
+void write_file_atomic(const std::filesystem::path& dir, std::string_view name, std::string_view bytes);
+
+/// The whole content of `path`, or nullopt if it does not exist (ENOENT).
+/// Other failures throw ProtocolError naming the file.
+std::optional<std::string> read_file_if_exists(const std::filesystem::path& path);
+
+/// Creates `path` with `bytes` only if no file of that name exists
+/// (link(2) of a finished temporary: atomic and exclusive, also on NFS v3+).
+/// Returns false if the name already existed; throws ProtocolError otherwise.
+bool create_file_exclusive(const std::filesystem::path& dir, std::string_view name, std::string_view bytes);
+
+}  // namespace rotorship::protocol

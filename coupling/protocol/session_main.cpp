@@ -1,0 +1,34 @@
+// rotorship-session create --dir D --step 0.01 --case-hash H [--parent RUN --restart-step N]
+// Creates D/session exclusively for a new run and prints its run id; the
+// launcher calls it before starting rotorship-cfd and rotorship-flightsim.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "coupling/protocol/errors.hpp"
+#include "coupling/protocol/session.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Creates the exchange directory's session file of a coupled rotorship run"};
+  app.require_subcommand(1);
+  CLI::App* create = app.add_subcommand("create", "create DIR/session exclusively and print the new run id");
+  std::string dir;
+  rotorship::protocol::SessionSpec spec;
+  create->add_option("--dir", dir, "exchange directory (created if missing; must hold no protocol file)")->required();
+  create->add_option("--step", spec.coupling_step, "coupling step, s (the flight simulation's step)")->required();
+  create->add_option("--case-hash", spec.case_hash, "hash of the case file both programs read")->required();
+  create->add_option("--parent", spec.parent_run, "run id this run restarts from");
+  create->add_option("--restart-step", spec.restart_step, "first coupling step of this run (restart)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const rotorship::protocol::SessionInfo info = rotorship::protocol::create_session(dir, spec);
+    std::printf("%s\n", info.run.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorship-session: error: %s\n", e.what());
+    return 1;
+  }
+}
