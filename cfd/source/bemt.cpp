@@ -115,20 +115,28 @@ BemtResult solve_global(const BemtInput& in) {
   const double tip = in.rotor_speed * in.blade.radius;
   const double mu = in.edgewise_velocity / tip;
   const double lambda_c = in.axial_velocity / tip;
-  // Fixed point on lambda_i with under-relaxation: lambda_i = CT / (2 sqrt(mu^2 + lambda^2)).
-  double lambda_i = 0.05;
-  for (int it = 1; it <= 500; ++it) {
-    BemtResult r = integrate_disk(in, lambda_i, mu, lambda_c);
+  // Root of h(lambda_i) = lambda_i - CT(lambda_i) / (2 sqrt(mu^2 + lambda^2)), increasing
+  // in lambda_i (CT falls as the inflow grows): bisection. A fixed-point iteration
+  // diverges here: its slope is about -(1 + sigma a / (8 lambda)) ~ -4 for this rotor.
+  auto h = [&](double lambda_i) {
+    const BemtResult r = integrate_disk(in, lambda_i, mu, lambda_c);
     const double lambda = lambda_c + lambda_i;
-    const double target = r.ct / (2.0 * std::sqrt(mu * mu + lambda * lambda));
-    if (std::abs(target - lambda_i) < 1e-12) {
-      r.iterations = it;
-      return r;
-    }
-    lambda_i += 0.5 * (target - lambda_i);
-    if (!(lambda_i > 0.0)) lambda_i = 1e-6;
+    return lambda_i - r.ct / (2.0 * std::sqrt(mu * mu + lambda * lambda));
+  };
+  double lo = 1e-9, hi = 1.0;
+  if (h(lo) > 0.0 || h(hi) < 0.0)
+    throw std::runtime_error(fmt::format(
+        "bemt: uniform inflow not bracketed in lambda_i = [1e-9, 1] (mu = {:.4g}, lambda_c = {:.4g}): negative thrust "
+        "or windmill state",
+        mu, lambda_c));
+  int it = 0;
+  for (; it < 200 && hi - lo > 1e-14; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (h(mid) > 0.0) hi = mid; else lo = mid;
   }
-  throw std::runtime_error(fmt::format("bemt: uniform inflow did not converge (mu = {:.4g})", mu));
+  BemtResult r = integrate_disk(in, 0.5 * (lo + hi), mu, lambda_c);
+  r.iterations = it;
+  return r;
 }
 
 }  // namespace

@@ -1,0 +1,4 @@
+rotorship_add_catch_test(test_cfd_source_unit
+  SOURCES test_bemt.cpp
+  LIBS rotorship_cfd_source rotorship_cfd_mesh
+  LABELS unit cfd_source)

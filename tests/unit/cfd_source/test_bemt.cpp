@@ -1,0 +1,147 @@
+// Standalone BEMT against momentum theory and closed-form blade-element
+// results (Leishman, Principles of Helicopter Aerodynamics, 2nd ed., ch. 3),
+// and the Table 1 anchor of the paper with our documented chord and airfoil.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "cfd/source/bemt.hpp"
+#include "cfd/source/blade_element.hpp"
+#include "coupling/units/units.hpp"
+
+using namespace rotorship::cfd::source;
+using rotorship::units::deg;
+constexpr double pi = std::numbers::pi;
+
+namespace {
+
+// A light, small-angle rotor for the closed-form checks: no drag, no tip
+// loss, no camber, no root cut-out.
+BemtInput ideal_rotor(InflowModel model) {
+  BemtInput in;
+  in.blade.blades = 4;
+  in.blade.radius = 7.0;
+  in.blade.chord = 0.4;
+  in.blade.collective = 4.0 * deg;
+  in.blade.twist = -8.0 * deg;
+  in.blade.airfoil = AirfoilParams{5.73, 0.0, 0.0, 0.0, 20.0 * deg};
+  in.blade.tip_loss = false;
+  in.rotor_speed = 33.0;
+  in.inflow = model;
+  in.radial_stations = 400;
+  return in;
+}
+
+// The paper's Table 1 rotor with the chord and airfoil documented in
+// cases/hover-rotor/README.md (rotorship-bemt --solve-chord-for-ct 0.00387).
+BemtInput table1_rotor() {
+  BemtInput in;
+  in.blade.blades = 4;
+  in.blade.radius = 7.0;
+  in.blade.chord = 1.003;
+  in.blade.collective = 3.0 * deg;
+  in.blade.airfoil = AirfoilParams{5.73, -2.0 * deg, 0.008, 0.0, 15.0 * deg};
+  in.blade.tip_loss = true;
+  in.rotor_speed = 33.0;
+  in.density = 1.225;
+  in.inflow = InflowModel::annular;
+  in.radial_stations = 200;
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("BEMT uniform inflow in hover matches closed-form linear theory", "[bemt]") {
+  // CT = (sigma a / 2) (theta_0.75 / 3 - lambda / 2), lambda = sqrt(CT / 2)
+  // (Leishman eq. 3.58 with linear twist). Our BEMT keeps the exact angles
+  // (phi = atan(U_P/U_T), cos phi, U^2 with U_P^2): their effect is O(lambda^2) ~ 0.2 %.
+  const BemtInput in = ideal_rotor(InflowModel::uniform);
+  const BemtResult r = solve_bemt(in);
+  const double sigma = in.blade.blades * in.blade.chord / (pi * in.blade.radius);
+  const double K = 0.5 * sigma * in.blade.airfoil.lift_slope;
+  const double theta = in.blade.collective;
+  const double lambda = (-0.5 * K + std::sqrt(0.25 * K * K + 8.0 * K * theta / 3.0)) / 4.0;
+  const double ct = 2.0 * lambda * lambda;
+  CHECK(r.ct == Approx(ct).epsilon(0.005));
+  // Uniform-inflow limit of momentum theory: v = sqrt(T / (2 rho A)).
+  const double area = pi * in.blade.radius * in.blade.radius;
+  CHECK(r.mean_induced_velocity == Approx(std::sqrt(r.thrust / (2.0 * in.density * area))).epsilon(1e-9));
+}
+
+TEST_CASE("BEMT annular hover inflow matches Leishman's closed form per station", "[bemt]") {
+  // lambda(r) = (sigma a / 16) (sqrt(1 + 32 theta(r) r / (sigma a)) - 1), Leishman eq. 3.131 (F = 1).
+  const BemtInput in = ideal_rotor(InflowModel::annular);
+  const BemtResult r = solve_bemt(in);
+  const double sigma = in.blade.blades * in.blade.chord / (pi * in.blade.radius);
+  const double sa = sigma * in.blade.airfoil.lift_slope;
+  const double tip = in.rotor_speed * in.blade.radius;
+  int checked = 0;
+  for (std::size_t i = 0; i < r.radius.size(); ++i) {
+    const double x = r.radius[i] / in.blade.radius;
+    if (x < 0.3) continue;  // small-angle theory is poor near the root, where phi is large
+    const double theta = blade_pitch(in.blade, r.radius[i], 0.0);
+    const double lambda = sa / 16.0 * (std::sqrt(1.0 + 32.0 * theta * x / sa) - 1.0);
+    CHECK(r.induced_velocity[i] / tip == Approx(lambda).epsilon(0.01));
+    ++checked;
+  }
+  CHECK(checked > 200);
+}
+
+TEST_CASE("BEMT annular: each annulus satisfies momentum theory, dT = 4 pi rho r v^2 dr", "[bemt]") {
+  BemtInput in = table1_rotor();
+  in.blade.tip_loss = false;
+  const BemtResult r = solve_bemt(in);
+  const double dr = in.blade.radius / in.radial_stations;
+  double t_momentum = 0.0;
+  for (std::size_t i = 0; i < r.radius.size(); ++i)
+    t_momentum += 4.0 * pi * in.density * r.radius[i] * r.induced_velocity[i] * r.induced_velocity[i] * dr;
+  CHECK(r.thrust == Approx(t_momentum).epsilon(1e-9));
+  // Non-uniform inflow: the mean induced velocity is below the uniform-inflow
+  // momentum value (Cauchy-Schwarz), and close to it for this nearly-uniform load.
+  const double v_mom = std::sqrt(r.thrust / (2.0 * in.density * pi * in.blade.radius * in.blade.radius));
+  CHECK(r.mean_induced_velocity < v_mom);
+  CHECK(r.mean_induced_velocity > 0.9 * v_mom);
+}
+
+TEST_CASE("BEMT reproduces the paper's BET CT = 0.00387 (Table 1) with the documented rotor", "[bemt][table1]") {
+  const BemtResult r = solve_bemt(table1_rotor());
+  CHECK(r.ct == Approx(0.00387).epsilon(0.002));
+  // The symmetric-section bound the issue warns about: alpha0 = 0 cannot pass theta^2 ~ 0.00274.
+  BemtInput sym = table1_rotor();
+  sym.blade.airfoil.zero_lift_angle = 0.0;
+  sym.blade.chord = 3.0;  // any solidity
+  CHECK(solve_bemt(sym).ct < 0.00274);
+}
+
+TEST_CASE("BEMT forward flight: translational lift and the hover limit", "[bemt]") {
+  BemtInput hover = table1_rotor();
+  hover.inflow = InflowModel::uniform;
+  hover.radial_stations = 100;
+  const double ct_hover_uniform = solve_bemt(hover).ct;
+  // An untwisted blade loads the tip most, so its annular inflow grows outboard;
+  // one uniform value over the disk takes more inflow inboard and gives a lower
+  // CT (measured 4.4 %; 4.7 % without tip loss): below, and within 6 %.
+  const double ct_hover_annular = solve_bemt(table1_rotor()).ct;
+  CHECK(ct_hover_uniform < ct_hover_annular);
+  CHECK(ct_hover_uniform == Approx(ct_hover_annular).epsilon(0.06));
+  BemtInput ff = hover;
+  ff.edgewise_velocity = 14.0;  // Table 2's 14 m/s, mu = 0.061
+  const double ct_uniform = solve_bemt(ff).ct;
+  ff.inflow = InflowModel::drees;
+  const double ct_drees = solve_bemt(ff).ct;
+  CHECK(ct_uniform > 1.05 * ct_hover_uniform);
+  CHECK(ct_drees > 1.05 * ct_hover_uniform);
+  CHECK(ct_drees == Approx(ct_uniform).epsilon(0.03));
+}
+
+TEST_CASE("Prandtl tip loss and the section model", "[bemt]") {
+  CHECK(prandtl_tip_loss(4, 1.0, 0.05) == 0.0);
+  CHECK(prandtl_tip_loss(4, 0.5, 0.05) == Approx(1.0).margin(1e-6));
+  // F = (2/pi) acos(exp(-f)), f = Nb (1 - x) / (2 x phi) = 4 * 0.05 / (2 * 0.95 * 0.05) = 2.105
+  CHECK(prandtl_tip_loss(4, 0.95, 0.05) == Approx(2.0 / pi * std::acos(std::exp(-2.0 * 0.05 / (0.95 * 0.05)))));
+  AirfoilParams a{5.73, -2.0 * deg, 0.008, 0.5, 12.0 * deg};
+  CHECK(lift_coefficient(a, -2.0 * deg) == Approx(0.0).margin(1e-15));
+  CHECK(lift_coefficient(a, 30.0 * deg) == Approx(5.73 * 14.0 * deg));
+  CHECK(drag_coefficient(a, 3.0 * deg) == Approx(0.008 + 0.5 * std::pow(5.0 * deg, 2)));
+}
