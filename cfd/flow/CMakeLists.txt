@@ -1,0 +1,7 @@
+# Finite-volume geometry and the Euler solver (flux in cfd/flux, BCs in cfd/bc).
+add_library(rotorship_cfd_flow
+  fv_mesh.cpp
+  euler_solver.cpp
+)
+target_include_directories(rotorship_cfd_flow PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotorship_cfd_flow PUBLIC rotorship_cfd_parallel rotorship_cfd_bc)

@@ -1,0 +1,382 @@
+#include "euler_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "cfd/time/ssp_rk3.hpp"
+
+namespace rotorship::cfd::flow {
+namespace {
+
+constexpr int k_tag_w = 7201;
+constexpr int k_tag_grad = 7202;
+
+// Venkatakrishnan's limiter function (Venkatakrishnan 1995, J. Comput. Phys.
+// 118:120, eq. 9): phi = (d1^2 + e^2 + 2 d1 d2) / (d1^2 + 2 d2^2 + d1 d2 + e^2).
+inline double venkat(double d1, double d2, double eps2) {
+  const double num = d1 * d1 + eps2 + 2.0 * d1 * d2;
+  const double den = d1 * d1 + 2.0 * d2 * d2 + d1 * d2 + eps2;
+  return den > 0.0 ? num / den : 1.0;
+}
+
+}  // namespace
+
+EulerSolver::EulerSolver(const FvMesh& mesh, const parallel::Communicator& comm, SolverParams params,
+                         std::vector<std::unique_ptr<bc::BoundaryCondition>> boundaries)
+    : m_mesh(mesh), m_comm(comm), m_params(params), m_flux(params.gas, params.flux) {
+  std::string missing;
+  for (const Patch& p : mesh.patches) {
+    auto it = std::find_if(boundaries.begin(), boundaries.end(), [&](const auto& b) { return b && b->patch() == p.name; });
+    if (it == boundaries.end()) {
+      if (!missing.empty()) missing += ", ";
+      missing += p.name;
+      m_bc.push_back(nullptr);
+    } else {
+      m_bc.push_back(std::move(*it));
+    }
+  }
+  const int bad = comm.min(missing.empty() ? 1 : 0);
+  if (bad == 0)
+    throw std::runtime_error("solver: mesh boundary group(s) without a boundary condition" +
+                             (missing.empty() ? std::string(" on another rank") : ": " + missing) +
+                             " (map each group in cfd.boundaries)");
+  const std::size_t nc = static_cast<std::size_t>(mesh.n_cells), no = static_cast<std::size_t>(mesh.n_owned);
+  m_u.assign(no, Cons{});
+  m_u0.assign(no, Cons{});
+  m_r.assign(no, Cons{});
+  m_w.assign(nc, Prim{});
+  m_grad.assign(nc, Gradient{});
+  m_face_flux.assign(static_cast<std::size_t>(mesh.n_faces + mesh.n_bfaces), Cons{});
+  m_face_speed.assign(static_cast<std::size_t>(mesh.n_faces + mesh.n_bfaces), 0.0);
+  m_b_inside.assign(static_cast<std::size_t>(mesh.n_bfaces), Prim{});
+  m_b_ghost.assign(static_cast<std::size_t>(mesh.n_bfaces), Prim{});
+  const double k3 = params.venkat_k * params.venkat_k * params.venkat_k;
+  m_eps2_factor.resize(no);
+  for (std::size_t c = 0; c < no; ++c) m_eps2_factor[c] = k3 * mesh.volume[c];
+}
+
+void EulerSolver::set_initial(const std::function<Prim(const Vec3&)>& state) {
+  for (std::int32_t c = 0; c < m_mesh.n_owned; ++c) m_u[c] = to_conserved(state(m_mesh.centroid[c]), m_params.gas);
+}
+
+void EulerSolver::compute_primitive(const Cons* u) {
+  const Gas g = m_params.gas;
+  for (std::int32_t c = 0; c < m_mesh.n_owned; ++c) m_w[c] = to_primitive(u[c], g);
+}
+
+void EulerSolver::boundary_ghosts_first_order(double t) {
+  for (std::size_t p = 0; p < m_mesh.patches.size(); ++p) {
+    const Patch& pa = m_mesh.patches[p];
+    for (std::int32_t b = pa.first; b < pa.first + pa.count; ++b) m_b_inside[b] = m_w[m_mesh.bface_cell[b]];
+    const bc::PatchFaces faces{{m_mesh.bface_normal.data() + pa.first, static_cast<std::size_t>(pa.count)},
+                               {m_mesh.bface_centre.data() + pa.first, static_cast<std::size_t>(pa.count)},
+                               {m_mesh.bface_area.data() + pa.first, static_cast<std::size_t>(pa.count)}};
+    m_bc[p]->ghost_states(faces, {m_b_inside.data() + pa.first, static_cast<std::size_t>(pa.count)},
+                          {m_b_ghost.data() + pa.first, static_cast<std::size_t>(pa.count)}, t);
+  }
+}
+
+void EulerSolver::gradients(std::int32_t first, std::int32_t last) {
+  const bool limit = m_params.limiter;
+  const Prim& ref = m_params.reference;
+  double ref2[5];
+  for (int v = 0; v < 5; ++v) ref2[v] = ref[v] * ref[v];
+  for (std::int32_t c = first; c < last; ++c) {
+    const Prim& wc = m_w[c];
+    const auto& nb = m_mesh.neighbour[c];
+    const auto& wt = m_mesh.lsq_weight[c];
+    const Prim* wk[4];
+    for (int k = 0; k < 4; ++k) wk[k] = nb[k] >= 0 ? &m_w[nb[k]] : &m_b_ghost[-nb[k] - 1];
+    Gradient g;
+    for (int v = 0; v < 5; ++v) {
+      double gx = 0.0, gy = 0.0, gz = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        const double dw = (*wk[k])[v] - wc[v];
+        gx += wt[3 * k] * dw;
+        gy += wt[3 * k + 1] * dw;
+        gz += wt[3 * k + 2] * dw;
+      }
+      g[3 * v] = gx;
+      g[3 * v + 1] = gy;
+      g[3 * v + 2] = gz;
+    }
+    if (limit) {
+      const Vec3* off[4];
+      for (int k = 0; k < 4; ++k) off[k] = &m_mesh.slot_offset(c, k);
+      for (int v = 0; v < 5; ++v) {
+        double wmin = wc[v], wmax = wc[v];
+        for (int k = 0; k < 4; ++k) {
+          wmin = std::min(wmin, (*wk[k])[v]);
+          wmax = std::max(wmax, (*wk[k])[v]);
+        }
+        const double eps2 = m_eps2_factor[c] * ref2[v];
+        double phi = 1.0;
+        for (int k = 0; k < 4; ++k) {
+          const double d2 = g[3 * v] * (*off[k])[0] + g[3 * v + 1] * (*off[k])[1] + g[3 * v + 2] * (*off[k])[2];
+          if (d2 > 0.0)
+            phi = std::min(phi, venkat(wmax - wc[v], d2, eps2));
+          else if (d2 < 0.0)
+            phi = std::min(phi, venkat(wmin - wc[v], d2, eps2));
+        }
+        g[3 * v] *= phi;
+        g[3 * v + 1] *= phi;
+        g[3 * v + 2] *= phi;
+      }
+    }
+    m_grad[c] = g;
+  }
+}
+
+namespace {
+
+// W + grad . d, falling back to W when density or pressure would not be positive.
+inline Prim reconstruct(const Prim& w, const Gradient& g, const Vec3& d) {
+  Prim r;
+  for (int v = 0; v < 5; ++v) r[v] = w[v] + g[3 * v] * d[0] + g[3 * v + 1] * d[1] + g[3 * v + 2] * d[2];
+  if (!(r[0] > 0.0) || !(r[4] > 0.0)) return w;
+  return r;
+}
+
+}  // namespace
+
+void EulerSolver::interior_fluxes(std::int32_t first, std::int32_t last) {
+  const bool second = m_params.second_order;
+  for (std::int32_t f = first; f < last; ++f) {
+    const std::int32_t l = m_mesh.face_left[f], r = m_mesh.face_right[f];
+    Cons flux;
+    double s;
+    if (second) {
+      const Prim wl = reconstruct(m_w[l], m_grad[l], m_mesh.face_dl[f]);
+      const Prim wr = reconstruct(m_w[r], m_grad[r], m_mesh.face_dr[f]);
+      s = m_flux(wl, wr, m_mesh.face_normal[f], flux);
+    } else {
+      s = m_flux(m_w[l], m_w[r], m_mesh.face_normal[f], flux);
+    }
+    const double a = m_mesh.face_area[f];
+    Cons& out = m_face_flux[f];
+    for (int q = 0; q < 5; ++q) out[q] = flux[q] * a;
+    m_face_speed[f] = s * a;
+  }
+}
+
+void EulerSolver::boundary_fluxes(double t) {
+  const bool second = m_params.second_order;
+  const double gamma = m_params.gas.gamma;
+  for (std::int32_t b = 0; b < m_mesh.n_bfaces; ++b) {
+    const std::int32_t c = m_mesh.bface_cell[b];
+    m_b_inside[b] = second ? reconstruct(m_w[c], m_grad[c], m_mesh.bface_dl[b]) : m_w[c];
+    const Prim& w = m_b_inside[b];
+    const Vec3& n = m_mesh.bface_normal[b];
+    const double un = w[1] * n[0] + w[2] * n[1] + w[3] * n[2];
+    m_face_speed[m_mesh.n_faces + b] = (std::abs(un) + std::sqrt(gamma * w[4] / w[0])) * m_mesh.bface_area[b];
+  }
+  for (std::size_t p = 0; p < m_mesh.patches.size(); ++p) {
+    const Patch& pa = m_mesh.patches[p];
+    const std::size_t n = static_cast<std::size_t>(pa.count);
+    const bc::PatchFaces faces{{m_mesh.bface_normal.data() + pa.first, n},
+                               {m_mesh.bface_centre.data() + pa.first, n},
+                               {m_mesh.bface_area.data() + pa.first, n}};
+    m_bc[p]->fluxes(faces, {m_b_inside.data() + pa.first, n}, {m_b_ghost.data() + pa.first, n}, m_flux, t,
+                    {m_face_flux.data() + m_mesh.n_faces + pa.first, n});
+  }
+}
+
+void EulerSolver::residual(const Cons* u, double t, Cons* r, bool) {
+  const FvMesh& m = m_mesh;
+  compute_primitive(u);
+  m.halo.begin(reinterpret_cast<double*>(m_w.data()), 5, k_tag_w);
+  boundary_ghosts_first_order(t);
+  if (m_params.second_order) gradients(0, m.n_inner_cells);
+  m.halo.end();
+  if (m_params.second_order) {
+    gradients(m.n_inner_cells, m.n_owned);
+    m.halo.begin(reinterpret_cast<double*>(m_grad.data()), 15, k_tag_grad);
+  }
+  interior_fluxes(0, m.n_inner_faces);
+  boundary_fluxes(t);
+  if (m_params.second_order) m.halo.end();
+  interior_fluxes(m.n_inner_faces, m.n_faces);
+
+  // Gather per cell in slot order: dU/dt = -(1/V) sum_k sign_k F_k.
+  for (std::int32_t c = 0; c < m.n_owned; ++c) {
+    const auto& code = m.face_code[c];
+    Cons acc{0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t fc = code[k];
+      if (fc > 0) {
+        const Cons& f = m_face_flux[fc - 1];
+        for (int q = 0; q < 5; ++q) acc[q] -= f[q];
+      } else {
+        const Cons& f = m_face_flux[-fc - 1];
+        for (int q = 0; q < 5; ++q) acc[q] += f[q];
+      }
+    }
+    const double inv_v = 1.0 / m.volume[c];
+    for (int q = 0; q < 5; ++q) r[c][q] = acc[q] * inv_v;
+  }
+  // Ledger: flux out through the boundary.
+  Cons out{};
+  for (std::int32_t b = 0; b < m.n_bfaces; ++b)
+    for (int q = 0; q < 5; ++q) out[q] += m_face_flux[m.n_faces + b][q];
+  m_outflow_stage = out;
+  m_source_stage = Cons{};
+  if (!m_sources.empty()) apply_sources(t, r);
+}
+
+void EulerSolver::apply_sources(double t, Cons* r) {
+  const std::size_t n = static_cast<std::size_t>(m_mesh.n_owned);
+  m_src_velocity.resize(n);
+  m_src_force.assign(n, Vec3{0.0, 0.0, 0.0});
+  m_src_density.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    m_src_density[c] = m_w[c][0];
+    m_src_velocity[c] = {m_w[c][1], m_w[c][2], m_w[c][3]};
+  }
+  source::CellView view{{m_mesh.centroid.data(), n},
+                        {m_mesh.volume.data(), n},
+                        m_src_density,
+                        m_src_velocity,
+                        [this](std::span<double> v) { m_comm.sum_in_rank_order(v); }};
+  for (auto& s : m_sources) {
+    s->update(t);
+    s->add_force_density(view, m_src_force);
+  }
+  // Paper eqs. 2-3: S = (0, f, f.u).
+  Cons in{};
+  for (std::size_t c = 0; c < n; ++c) {
+    const Vec3& f = m_src_force[c];
+    const Vec3& u = m_src_velocity[c];
+    const double work = f[0] * u[0] + f[1] * u[1] + f[2] * u[2];
+    r[c][1] += f[0];
+    r[c][2] += f[1];
+    r[c][3] += f[2];
+    r[c][4] += work;
+    const double v = m_mesh.volume[c];
+    in[1] += f[0] * v;
+    in[2] += f[1] * v;
+    in[3] += f[2] * v;
+    in[4] += work * v;
+  }
+  m_source_stage = in;
+}
+
+StepInfo EulerSolver::step() {
+  using time::SspRk3;
+  const std::int32_t n = m_mesh.n_owned;
+  m_u0 = m_u;
+  StepInfo info;
+  double dt = m_params.fixed_dt;
+  for (int s = 0; s < SspRk3::stages; ++s) {
+    const double ts = m_time + SspRk3::c[s] * dt;
+    residual(m_u.data(), ts, m_r.data(), s == 0);
+    if (s == 0) {
+      // Time step from the flux's wave speeds: dt_c = 2 V_c / sum_f s_f A_f.
+      double local = std::numeric_limits<double>::infinity();
+      double r2 = 0.0;
+      for (std::int32_t c = 0; c < n; ++c) {
+        double lam = 0.0;
+        for (int k = 0; k < 4; ++k) {
+          const std::int32_t fc = m_mesh.face_code[c][k];
+          lam += m_face_speed[(fc > 0 ? fc : -fc) - 1];
+        }
+        local = std::min(local, 2.0 * m_mesh.volume[c] / lam);
+        r2 += m_r[c][0] * m_r[c][0];
+      }
+      const double dt_cfl1 = m_comm.min(local);
+      if (!(dt > 0.0)) dt = m_params.cfl * dt_cfl1;
+      info.dt = dt;
+      info.cfl = dt / dt_cfl1;
+      const double total = m_comm.sum_in_rank_order(r2);
+      info.residual = std::sqrt(total / static_cast<double>(m_mesh.global_cells));
+    }
+    const double a = SspRk3::a[s], b = SspRk3::b[s];
+    for (std::int32_t c = 0; c < n; ++c)
+      for (int q = 0; q < 5; ++q) m_u[c][q] = a * m_u0[c][q] + b * (m_u[c][q] + dt * m_r[c][q]);
+    for (int q = 0; q < 5; ++q) {
+      m_outflow[q] += SspRk3::weight[s] * dt * m_outflow_stage[q];
+      m_source[q] += SspRk3::weight[s] * dt * m_source_stage[q];
+    }
+  }
+  m_time += dt;
+  ++m_step;
+  check_positivity();
+  return info;
+}
+
+void EulerSolver::check_positivity() {
+  const Gas g = m_params.gas;
+  std::int32_t bad = -1;
+  Prim wb{};
+  for (std::int32_t c = 0; c < m_mesh.n_owned; ++c) {
+    const Prim w = to_primitive(m_u[c], g);
+    if (!(w[0] > 0.0) || !(w[4] > 0.0) || !std::isfinite(w[1] + w[2] + w[3])) {
+      bad = c;
+      wb = w;
+      break;
+    }
+  }
+  const int first_bad_rank = m_comm.min(bad >= 0 ? m_comm.rank() : m_comm.size());
+  if (first_bad_rank == m_comm.size()) return;
+  std::string msg;
+  if (m_comm.rank() == first_bad_rank) {
+    const Vec3& x = m_mesh.centroid[bad];
+    std::ostringstream os;
+    os.precision(9);
+    os << "non-positive density or pressure at step " << m_step << ", t = " << m_time << " s: rank "
+       << m_comm.rank() << ", cell " << m_mesh.cell_gid[bad] << " at (" << x[0] << ", " << x[1] << ", " << x[2]
+       << ") m, rho = " << wb[0] << " kg/m^3, u = (" << wb[1] << ", " << wb[2] << ", " << wb[3]
+       << ") m/s, p = " << wb[4] << " Pa";
+    msg = os.str();
+  }
+  m_comm.broadcast(msg, first_bad_rank);
+  throw PositivityError(msg);
+}
+
+void EulerSolver::restore_previous_step() {
+  // The step that failed advanced the clock; the state of its start is m_u0.
+  m_u = m_u0;
+}
+
+void EulerSolver::refresh_derived() {
+  compute_primitive(m_u.data());
+  m_mesh.halo.begin(reinterpret_cast<double*>(m_w.data()), 5, k_tag_w);
+  m_mesh.halo.end();
+  boundary_ghosts_first_order(m_time);
+  if (m_params.second_order) {
+    gradients(0, m_mesh.n_owned);
+    m_mesh.halo.begin(reinterpret_cast<double*>(m_grad.data()), 15, k_tag_grad);
+    m_mesh.halo.end();
+  } else {
+    std::fill(m_grad.begin(), m_grad.end(), Gradient{});
+  }
+}
+
+Cons EulerSolver::totals() const {
+  Cons t{};
+  for (std::int32_t c = 0; c < m_mesh.n_owned; ++c)
+    for (int q = 0; q < 5; ++q) t[q] += m_u[c][q] * m_mesh.volume[c];
+  m_comm.sum_in_rank_order(t);
+  return t;
+}
+
+Cons EulerSolver::boundary_outflow() const {
+  Cons t = m_outflow;
+  m_comm.sum_in_rank_order(t);
+  return t;
+}
+
+Cons EulerSolver::source_input() const {
+  Cons t = m_source;
+  m_comm.sum_in_rank_order(t);
+  return t;
+}
+
+std::size_t EulerSolver::bytes() const {
+  auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return m_mesh.bytes() + b(m_u) + b(m_u0) + b(m_r) + b(m_w) + b(m_grad) + b(m_face_flux) + b(m_face_speed) +
+         b(m_b_inside) + b(m_b_ghost) + b(m_eps2_factor) + b(m_src_velocity) + b(m_src_force) + b(m_src_density);
+}
+
+}  // namespace rotorship::cfd::flow

@@ -1,0 +1,128 @@
+#pragma once
+// Cell-centred finite-volume Euler solver on tetrahedra (paper eqs. 1-3,
+// inviscid), second order in space (least-squares gradients of the primitive
+// variables, Venkatakrishnan limiter, switchable), SSP-RK3 in time with a
+// global time step (fixed, or from a CFL number), AUSM+-up fluxes, momentum
+// sources f (N/m^3) with their work f.u in the energy equation.
+//
+// Semi-discrete form for cell c:  V_c dU_c/dt = -sum_faces F-hat A + V_c S_c,
+// S = (0, f, f.u). The CFL number is dt max_c (sum_faces s_f A_f) / (2 V_c),
+// s_f the numerical flux's max wave speed; CFL 1 is h/(3(|u|+a)) on a cube.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cfd/bc/boundary_condition.hpp"
+#include "cfd/flow/fv_mesh.hpp"
+#include "cfd/flow/gas.hpp"
+#include "cfd/flux/ausm_up.hpp"
+#include "cfd/parallel/communicator.hpp"
+#include "cfd/source/momentum_source.hpp"
+
+namespace rotorship::cfd::flow {
+
+using Gradient = std::array<double, 15>;  ///< d(rho,u,v,w,p)/d(x,y,z), [var*3 + dir]
+
+struct SolverParams {
+  Gas gas;
+  flux::AusmUpParams flux;
+  bool second_order = true;
+  bool limiter = true;
+  double venkat_k = 5.0;  ///< Venkatakrishnan K: eps^2 = K^3 V_c ref^2 per variable
+  double cfl = 0.8;       ///< used when fixed_dt <= 0
+  double fixed_dt = 0.0;  ///< s; > 0 fixes the time step
+  Prim reference{1.0, 1.0, 1.0, 1.0, 1.0};  ///< scales for the limiter (rho, |u|, |u|, |u|, p)
+};
+
+struct StepInfo {
+  double dt = 0.0;
+  double cfl = 0.0;
+  double residual = 0.0;  ///< RMS over cells of d(rho)/dt at the step's start, kg/(m^3 s)
+};
+
+/// Density or pressure not positive: names the rank, cell, position, state.
+class PositivityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class EulerSolver {
+ public:
+  EulerSolver(const FvMesh& mesh, const parallel::Communicator& comm, SolverParams params,
+              std::vector<std::unique_ptr<bc::BoundaryCondition>> boundaries);
+
+  void set_initial(const std::function<Prim(const Vec3&)>& state);
+  void add_source(std::unique_ptr<source::MomentumSource> s) { m_sources.push_back(std::move(s)); }
+
+  /// One SSP-RK3 step. Collective. Throws PositivityError (state left at the
+  /// start of the failed step: see restore_previous_step()).
+  StepInfo step();
+  void restore_previous_step();
+
+  double time() const { return m_time; }
+  std::int64_t step_count() const { return m_step; }
+  void set_clock(double time, std::int64_t step) {
+    m_time = time;
+    m_step = step;
+  }
+
+  const FvMesh& mesh() const { return m_mesh; }
+  const parallel::Communicator& comm() const { return m_comm; }
+  const SolverParams& params() const { return m_params; }
+  std::span<Cons> conserved() { return {m_u.data(), static_cast<std::size_t>(m_mesh.n_owned)}; }
+  std::span<const Cons> conserved() const { return {m_u.data(), static_cast<std::size_t>(m_mesh.n_owned)}; }
+
+  /// Primitive state and (limited) gradients of the current conserved state,
+  /// ghosts included. Collective; call before output or sampling.
+  void refresh_derived();
+  std::span<const Prim> primitive() const { return m_w; }
+  std::span<const Gradient> gradient() const { return m_grad; }
+
+  /// Sum over the domain of U V (mass, momentum, energy). Collective, fixed order.
+  Cons totals() const;
+  /// Time integral of the flux out through the boundary and of the sources,
+  /// summed over ranks: totals(t) - totals(0) = sources - outflow.
+  Cons boundary_outflow() const;
+  Cons source_input() const;
+
+  std::size_t bytes() const;
+
+ private:
+  void compute_primitive(const Cons* u);
+  void boundary_ghosts_first_order(double t);
+  void gradients(std::int32_t first, std::int32_t last);
+  void interior_fluxes(std::int32_t first, std::int32_t last);
+  void boundary_fluxes(double t);
+  void residual(const Cons* u, double t, Cons* r, bool want_speed);
+  void apply_sources(double t, Cons* r);
+  void check_positivity();
+
+  const FvMesh& m_mesh;
+  const parallel::Communicator& m_comm;
+  SolverParams m_params;
+  flux::AusmUp m_flux;
+  std::vector<std::unique_ptr<bc::BoundaryCondition>> m_bc;  ///< one per patch, in patch order
+  std::vector<std::unique_ptr<source::MomentumSource>> m_sources;
+
+  std::vector<Cons> m_u, m_u0, m_r;
+  std::vector<Prim> m_w;          ///< all local cells
+  std::vector<Gradient> m_grad;   ///< all local cells
+  std::vector<Cons> m_face_flux;  ///< interior then boundary faces, times area
+  std::vector<double> m_face_speed;  ///< s_f A_f
+  std::vector<Prim> m_b_inside, m_b_ghost;
+  std::vector<double> m_eps2_factor;  ///< K^3 V_c
+  std::vector<Vec3> m_src_velocity, m_src_force;
+  std::vector<double> m_src_density;
+  Cons m_outflow_stage{}, m_outflow{};
+  Cons m_source_stage{}, m_source{};
+  double m_time = 0.0;
+  std::int64_t m_step = 0;
+};
+
+}  // namespace rotorship::cfd::flow

@@ -1,0 +1,96 @@
+#pragma once
+// AUSM+-up numerical flux for all speeds: M.-S. Liou, "A sequel to AUSM,
+// Part II: AUSM+-up for all speeds", J. Comput. Phys. 214 (2006) 137-170.
+// Eqs. (numbers of that paper):
+//   a_1/2 = (a_L + a_R)/2 (a common simplification of eq. 30),
+//   Mbar^2 = (u_L^2 + u_R^2) / (2 a^2)                                   (14)
+//   M_o^2 = min(1, max(Mbar^2, M_inf^2)),  f_a = M_o (2 - M_o)           (15, 71)
+//   M_1/2 = M4+(M_L) + M4-(M_R) - K_p/f_a max(1 - s Mbar^2, 0) (p_R - p_L)/(rho_1/2 a^2)   (73)
+//   p_1/2 = P5+(M_L) p_L + P5-(M_R) p_R
+//           - K_u P5+ P5- (rho_L + rho_R) (f_a a)(u_R - u_L)             (75)
+//   beta = 1/8, alpha = 3/16 (-4 + 5 f_a^2), K_p = 0.25, K_u = 0.75, s = 1.
+// The cut-off Mach number M_inf (Liou's M_co) is the reference Mach number of
+// the flow: with it the dissipation scales so that pressure fluctuations go
+// like M^2 at low Mach, as in the incompressible limit.
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfd/flow/gas.hpp"
+
+namespace rotorship::cfd::flux {
+
+struct AusmUpParams {
+  double mach_cutoff = 1.0;  ///< M_inf of eq. (15); 1 removes the low-Mach scaling
+  double kp = 0.25;
+  double ku = 0.75;
+  double sigma = 1.0;
+};
+
+class AusmUp {
+ public:
+  AusmUp(const flow::Gas& gas, AusmUpParams p) : m_gamma(gas.gamma), m_p(p) {
+    m_minf2 = std::min(1.0, p.mach_cutoff * p.mach_cutoff);
+  }
+  const AusmUpParams& params() const { return m_p; }
+
+  /// Flux F-hat(W_L, W_R, n) per unit area through unit normal n (L -> R);
+  /// returns the largest wave speed |u_n| + a of the two sides.
+  double operator()(const flow::Prim& wl, const flow::Prim& wr, const flow::Vec3& n, flow::Cons& f) const {
+    const double g = m_gamma;
+    const double al = std::sqrt(g * wl[4] / wl[0]);
+    const double ar = std::sqrt(g * wr[4] / wr[0]);
+    const double a = 0.5 * (al + ar);
+    const double unl = wl[1] * n[0] + wl[2] * n[1] + wl[3] * n[2];
+    const double unr = wr[1] * n[0] + wr[2] * n[1] + wr[3] * n[2];
+    const double inv_a = 1.0 / a;
+    const double ml = unl * inv_a, mr = unr * inv_a;
+    const double mbar2 = 0.5 * (unl * unl + unr * unr) * inv_a * inv_a;
+    const double mo2 = std::min(1.0, std::max(mbar2, m_minf2));
+    const double mo = std::sqrt(mo2);
+    const double fa = mo * (2.0 - mo);
+    const double alpha = 0.1875 * (-4.0 + 5.0 * fa * fa);
+    const double rho_half = 0.5 * (wl[0] + wr[0]);
+    // Split Mach numbers and pressures.
+    double m4p, p5p, m4m, p5m;
+    if (std::abs(ml) >= 1.0) {
+      m4p = 0.5 * (ml + std::abs(ml));
+      p5p = m4p / ml;
+    } else {
+      const double q = ml * ml - 1.0;
+      const double m2p = 0.25 * (ml + 1.0) * (ml + 1.0);
+      m4p = m2p + 0.125 * q * q;
+      p5p = m2p * (2.0 - ml) + alpha * ml * q * q;
+    }
+    if (std::abs(mr) >= 1.0) {
+      m4m = 0.5 * (mr - std::abs(mr));
+      p5m = m4m / mr;
+    } else {
+      const double q = mr * mr - 1.0;
+      const double m2m = -0.25 * (mr - 1.0) * (mr - 1.0);
+      m4m = m2m - 0.125 * q * q;
+      p5m = -m2m * (2.0 + mr) - alpha * mr * q * q;
+    }
+    const double mp = -(m_p.kp / fa) * std::max(1.0 - m_p.sigma * mbar2, 0.0) * (wr[4] - wl[4]) /
+                      (rho_half * a * a);
+    const double m_half = m4p + m4m + mp;
+    const double pu = -m_p.ku * p5p * p5m * (wl[0] + wr[0]) * (fa * a) * (unr - unl);
+    const double p_half = p5p * wl[4] + p5m * wr[4] + pu;
+    const double mdot = a * m_half * (m_half > 0.0 ? wl[0] : wr[0]);
+    const flow::Prim& w = m_half > 0.0 ? wl : wr;
+    const double h = g / (g - 1.0) * w[4] / w[0] + 0.5 * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
+    f[0] = mdot;
+    f[1] = mdot * w[1] + p_half * n[0];
+    f[2] = mdot * w[2] + p_half * n[1];
+    f[3] = mdot * w[3] + p_half * n[2];
+    f[4] = mdot * h;
+    return std::max(std::abs(unl) + al, std::abs(unr) + ar);
+  }
+
+ private:
+  double m_gamma;
+  AusmUpParams m_p;
+  double m_minf2;
+};
+
+}  // namespace rotorship::cfd::flux
