@@ -45,7 +45,10 @@ std::string temporary_name(std::string_view name) {
   std::string temp;
   temp.reserve(name.size() + 64);
   temp.append(".").append(name).append(".").append(host_name()).append(".");
-  temp.append(std::to_string(process_id())).append(".tmp");
+  // The thread id keeps two threads of one process (the heartbeat, or both
+  // sides in one test process) off each other's temporaries.
+  temp.append(std::to_string(process_id())).append(".").append(std::to_string(static_cast<long>(::gettid())));
+  temp.append(".tmp");
   return temp;
 }
 

@@ -2,7 +2,7 @@
 // Whole-file writes that a reader sees complete or not at all, and reads of
 // files that may not exist yet.
 //
-// A file `name` in `dir` is written as `dir/.<name>.<host>.<pid>.tmp`, closed,
+// A file `name` in `dir` is written as `dir/.<name>.<host>.<pid>.<tid>.tmp`, closed,
 // then rename(2)d over `dir/<name>` (POSIX rename is atomic within one file
 // system: a reader opens either the old inode or the new one; on Linux file
 // systems that offer it, renameat2(RENAME_EXCHANGE) swaps the two names
@@ -18,7 +18,7 @@
 
 namespace rotorship::protocol {
 
-/// The temporary name used for `name`: ".<name>.<host>.<pid>.tmp".
+/// The temporary name the calling thread uses for `name`: ".<name>.<host>.<pid>.<tid>.tmp".
 std::string temporary_name(std::string_view name);
 
 /// Writes `bytes` to dir/name atomically. Throws ProtocolError naming the file
