@@ -1,0 +1,180 @@
+// Blade-segment source (paper eq. 6): exact discrete normalisation for a
+// segment anywhere, the sweep between exchanges, the impulse over one
+// revolution, loads, and the coarse-mesh warning.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "cfd/source/blade_segment_source.hpp"
+#include "tests/unit/cfd_source/box_cells.hpp"
+
+using namespace rotorship::cfd::source;
+using rotorship::cfd::mesh::BoxMeshSpec;
+using rotorship::cfd::source::testing::BoxCells;
+using rotorship::cfd::source::testing::force_sum;
+using rotorship::cfd::source::testing::make_box_cells;
+using rotorship::protocol::BladeSegmentLoad;
+using rotorship::protocol::RotorState;
+constexpr double pi = std::numbers::pi;
+
+namespace {
+
+BoxCells rotor_box(int n) {
+  BoxMeshSpec s;
+  s.lower = {-3.0, -3.0, -1.0};
+  s.upper = {3.0, 3.0, 1.0};
+  s.nx = s.ny = n;
+  s.nz = n / 3;
+  return make_box_cells(s);
+}
+
+// A 2-bladed, 3-segment rotor of radius 2.5 m in the plane z = 0, thrust up (-z).
+RotorState small_rotor(double chord) {
+  RotorState r;
+  r.name = "main";
+  r.hub_position = {0.0, 0.0, 0.0};
+  r.shaft_axis = {0.0, 0.0, -1.0};
+  r.rotor_speed = 20.0;
+  r.rotation_sense = 1;
+  r.radius = 2.5;
+  r.blade_count = 2;
+  r.segments_per_blade = 3;
+  for (int b = 0; b < 2; ++b)
+    for (int s = 0; s < 3; ++s) {
+      BladeSegmentLoad l;
+      const double rad = 1.0 + 0.6 * s, psi = pi * b;
+      // Blade b points along (-cos psi, sin psi ...): e_ref aft (-x), e_side = e_z x e_ref.
+      const Vec3 e_r{-std::cos(psi), -std::sin(psi), 0.0};
+      const Vec3 e_lead = cross(Vec3{0.0, 0.0, -1.0}, e_r);
+      l.position = rad * e_r;
+      l.span = 0.6;
+      l.chord = chord;
+      // On the air: down (+z) 100 N * r, and along the blade's travel (drag pushes air forward) 5 N.
+      l.force = Vec3{0.0, 0.0, 100.0 * rad} + 5.0 * e_lead;
+      r.segments.push_back(l);
+    }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("blade segments: sum f V = F to round-off for a segment anywhere", "[segments]") {
+  BoxCells cells = rotor_box(36);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> where(-2.9, 2.9), force(-500.0, 500.0);
+  BladeSegmentSource src(BladeSegmentParams{});
+  for (int trial = 0; trial < 20; ++trial) {
+    RotorState st = small_rotor(0.4);
+    st.segments.resize(1);
+    // Anywhere, including next to the box walls where the kernel is cut by the domain.
+    st.segments[0].position = {where(rng), where(rng), 0.9 * where(rng) / 2.9};
+    st.segments[0].force = {force(rng), force(rng), force(rng)};
+    src.set_loads(st, 0.0);
+    std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
+    src.add_force_density(cells.view(), f);
+    const Vec3 s = force_sum(cells, f);
+    const Vec3& F = st.segments[0].force;
+    const double scale = std::sqrt(dot(F, F));
+    for (int k = 0; k < 3; ++k) CHECK(std::abs(s[k] - F[k]) < 1e-13 * scale);
+  }
+}
+
+TEST_CASE("blade segments: k puts the kernel at 1 % one chord away", "[segments]") {
+  const double c = 0.53;
+  CHECK(std::exp(-segment_kernel_k(c) * c * c) == Approx(0.01).epsilon(1e-14));
+}
+
+TEST_CASE("blade segments sweep round the shaft at the rotor speed between exchanges", "[segments]") {
+  BladeSegmentSource src(BladeSegmentParams{});
+  const RotorState st = small_rotor(0.4);
+  src.set_loads(st, 1.0);
+  const double dt = 0.01;  // one exchange: Omega dt = 0.2 rad = 11.5 deg
+  src.update(1.0 + dt);
+  for (std::size_t s = 0; s < st.segments.size(); ++s) {
+    const Vec3 a = st.segments[s].position, b = src.current_segments()[s].position;
+    // Anticlockwise seen from above (the thrust side, -z): right-handed about -z.
+    const double ang_a = std::atan2(-a[1], a[0]), ang_b = std::atan2(-b[1], b[0]);
+    CHECK(std::remainder(ang_b - ang_a - 20.0 * dt, 2.0 * pi) == Approx(0.0).margin(1e-12));
+    CHECK(std::hypot(b[0], b[1]) == Approx(std::hypot(a[0], a[1])).epsilon(1e-14));
+    // The force turns with the blade: its component along the travel stays 5 N.
+    const Vec3 e_r = (1.0 / std::sqrt(dot(b, b))) * b;
+    CHECK(dot(src.current_segments()[s].force, cross(Vec3{0.0, 0.0, -1.0}, e_r)) == Approx(5.0).epsilon(1e-12));
+  }
+  // One full revolution later the rotor is back where it started.
+  src.update(1.0 + 2.0 * pi / 20.0);
+  for (std::size_t s = 0; s < st.segments.size(); ++s)
+    for (int k = 0; k < 3; ++k)
+      CHECK(src.current_segments()[s].position[k] == Approx(st.segments[s].position[k]).margin(1e-12));
+}
+
+TEST_CASE("rotating segment source: impulse over one revolution equals force x time", "[segments]") {
+  // Integrate sum_i f_i V_i dt over one revolution with 0.1 ms sub-steps
+  // (midpoint rule) while the segments sweep. The axial force (down, on the air)
+  // is constant: impulse = F_z T. The in-plane parts rotate and integrate to zero.
+  // The angular impulse about the shaft = (moment of the in-plane forces) T.
+  BoxCells cells = rotor_box(30);
+  BladeSegmentSource src(BladeSegmentParams{});
+  const RotorState st = small_rotor(0.4);
+  src.set_loads(st, 0.0);
+  const double period = 2.0 * pi / st.rotor_speed;
+  const int steps = static_cast<int>(std::round(period / 1e-4));
+  const double dt = period / steps;
+  Vec3 impulse{0, 0, 0};
+  double angular = 0.0;
+  for (int n = 0; n < steps; ++n) {
+    src.update((n + 0.5) * dt);
+    std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
+    if (n % 40 == 0) {  // the full spread every 40 sub-steps (it is the cost); its sum is checked
+      src.add_force_density(cells.view(), f);
+      const Vec3 s = force_sum(cells, f);
+      Vec3 F{0, 0, 0};
+      for (const auto& seg : src.current_segments()) F = F + seg.force;
+      for (int k = 0; k < 3; ++k) CHECK(s[k] == Approx(F[k]).margin(1e-10 * 1000.0));
+    }
+    for (const auto& seg : src.current_segments()) {
+      impulse = impulse + dt * seg.force;
+      angular += dt * dot(cross(seg.position, seg.force), Vec3{0.0, 0.0, -1.0});
+    }
+  }
+  double fz = 0.0, moment = 0.0;
+  for (const auto& seg : st.segments) {
+    fz += seg.force[2];
+    moment += dot(cross(seg.position, seg.force), Vec3{0.0, 0.0, -1.0});
+  }
+  CHECK(impulse[2] == Approx(fz * period).epsilon(1e-12));
+  CHECK(std::abs(impulse[0]) < 1e-12 * fz * period);
+  CHECK(std::abs(impulse[1]) < 1e-12 * fz * period);
+  CHECK(angular == Approx(moment * period).epsilon(1e-12));
+  // The source's loads: thrust = -sum F_z... along the shaft (up), torque = drag moment.
+  std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
+  src.add_force_density(cells.view(), f);
+  CHECK(src.loads().thrust == Approx(fz).epsilon(1e-12));   // F_z on the air down = thrust up
+  CHECK(src.loads().torque == Approx(5.0 * (1.0 + 1.6 + 2.2) * 2.0).epsilon(1e-12));
+}
+
+TEST_CASE("blade segments: a mesh coarse against the chord warns with the numbers", "[segments]") {
+  BoxCells cells = rotor_box(12);  // h ~ 0.3 m (cube root of a tet) against c = 0.1 m
+  std::string warning;
+  BladeSegmentParams p;
+  p.warn = [&](std::string_view w) { warning = std::string(w); };
+  BladeSegmentSource src(p);
+  src.set_loads(small_rotor(0.1), 0.0);
+  std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
+  src.add_force_density(cells.view(), f);
+  CHECK(warning.find("too coarse") != std::string::npos);
+  CHECK(warning.find("h/c") != std::string::npos);
+  // Still exact.
+  Vec3 F{0, 0, 0};
+  for (const auto& seg : src.current_segments()) F = F + seg.force;
+  CHECK(force_sum(cells, f)[2] == Approx(F[2]).epsilon(1e-12));
+  // A fine mesh does not warn.
+  warning.clear();
+  BladeSegmentSource fine(p);
+  fine.set_loads(small_rotor(0.9), 0.0);
+  std::vector<Vec3> g(cells.size(), Vec3{0, 0, 0});
+  fine.add_force_density(cells.view(), g);
+  CHECK(warning.empty());
+}
