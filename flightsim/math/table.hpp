@@ -1,0 +1,51 @@
+#pragma once
+// Piecewise-linear lookup tables (1-D and 2-D) that hold the end value outside
+// their grid, as GENHEL's table_lookup and Interpolations.jl Gridded(Linear())
+// with clamped inputs do (flightsim/data/uh60a/tables.md, "Lookup rules").
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rotorship::flightsim {
+
+/// y(x) by linear interpolation on a strictly increasing grid; clamped at the ends.
+class Table1D {
+ public:
+  Table1D() = default;
+  Table1D(std::vector<double> x, std::vector<double> y, std::string name);
+  double operator()(double x) const;
+  const std::vector<double>& x() const { return m_x; }
+  const std::vector<double>& y() const { return m_y; }
+  const std::string& name() const { return m_name; }
+
+ private:
+  std::vector<double> m_x, m_y;
+  std::string m_name;
+  double m_uniform_dx = 0.0;  ///< > 0 when the grid is uniform (O(1) lookup)
+};
+
+/// z(x, y) bilinear on strictly increasing grids; inputs clamped to the grid.
+/// values[i * ny + j] = z(x_i, y_j).
+class Table2D {
+ public:
+  Table2D() = default;
+  Table2D(std::vector<double> x, std::vector<double> y, std::vector<double> values, std::string name);
+  double operator()(double x, double y) const;
+  const std::string& name() const { return m_name; }
+
+ private:
+  std::vector<double> m_x, m_y, m_v;
+  std::string m_name;
+};
+
+/// Index i with grid[i] <= x < grid[i+1] (x already clamped); binary search.
+inline std::size_t bracket(const std::vector<double>& grid, double x) {
+  auto it = std::upper_bound(grid.begin(), grid.end(), x);
+  std::size_t i = static_cast<std::size_t>(it - grid.begin());
+  if (i == 0) return 0;
+  return std::min(i - 1, grid.size() - 2);
+}
+
+}  // namespace rotorship::flightsim

@@ -1,0 +1,27 @@
+#include "flightsim/rotor/airfoil.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "coupling/units/units.hpp"
+
+namespace rotorship::flightsim {
+
+SectionCoefficients section_coefficients(const MainRotorData& r, double alpha, double mach) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  if (alpha > std::numbers::pi || alpha < -std::numbers::pi) alpha -= two_pi * std::floor((alpha + std::numbers::pi) / two_pi);
+  const double alpha_deg = alpha * units::per_deg;
+  SectionCoefficients c;
+  if (std::abs(alpha_deg) <= r.band_limit_deg) {
+    const double m = std::clamp(mach, 0.0, 1.0);
+    c.cl = r.cl_band(alpha_deg, m);
+    c.cd = r.cd_band(alpha_deg, m);
+  } else {
+    c.cl = r.cl_full(alpha_deg);
+    c.cd = r.cd_full(alpha_deg);
+  }
+  c.cd += r.cd_increment;
+  return c;
+}
+
+}  // namespace rotorship::flightsim

@@ -1,0 +1,158 @@
+#include "flightsim/rotor/main_rotor.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "flightsim/rotor/airfoil.hpp"
+
+namespace rotorship::flightsim {
+
+MainRotor::MainRotor(const MainRotorData& data) : m_data(data) {}
+
+double MainRotor::damper_length(double b, double z, double th) const {
+  const auto& g = m_data.lag_damper_geometry;  // A, B, C, D, R
+  const double zz = z + m_data.lag_spring_zero;
+  const double sb = std::sin(b), cb = std::cos(b), sz = std::sin(zz), cz = std::cos(zz);
+  const double x = g[0] * sb + g[2] + (g[1] * cz + g[3] * sz) * cb;
+  const double y = -g[4] * std::cos(th) - g[1] * sz + g[3] * cz;
+  const double zc = g[0] * cb - g[4] * std::sin(th) - (g[1] * cz + g[3] * sz) * sb;
+  return std::sqrt(x * x + y * y + zc * zc);
+}
+
+void MainRotor::segment_positions(double azimuth, const BladeState* blades, std::vector<Vec3>& out) const {
+  const int nb = m_data.blade_count, ns = segment_count();
+  out.resize(static_cast<std::size_t>(nb * ns));
+  const double e = m_data.hinge_offset;
+  for (int k = 0; k < nb; ++k) {
+    const double psi = azimuth + 2.0 * std::numbers::pi * k / nb;
+    const double P = psi + blades[k].lag;
+    const double cb = std::cos(blades[k].flap), sb = std::sin(blades[k].flap);
+    const Vec3 h(-e * std::cos(psi), e * std::sin(psi), 0.0);
+    const Vec3 eb(-cb * std::cos(P), cb * std::sin(P), -sb);
+    for (int j = 0; j < ns; ++j) out[static_cast<std::size_t>(k * ns + j)] = h + m_data.segment_radius[j] * eb;
+  }
+}
+
+void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const {
+  const auto& d = m_data;
+  const int nb = d.blade_count, ns = segment_count();
+  out.blade_rates.resize(static_cast<std::size_t>(nb));
+  out.segment_position.resize(static_cast<std::size_t>(nb * ns));
+  out.segment_force.resize(static_cast<std::size_t>(nb * ns));
+  const double R = d.radius, omega = d.omega, e = d.hinge_offset, tip_speed = omega * R;
+  const double Ib = d.flap_inertia, Sb = d.first_mass_moment, mb = d.blade_mass;
+  const Vec3& w = in.body_rate;
+  const Vec3 e_up(0, 0, -1);
+  const double norm = in.density * std::numbers::pi * R * R * tip_speed * tip_speed;
+
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  double thrust = 0, c1s = 0, c1c = 0, torque = 0;
+  double coning = 0, b1c = 0, b1s = 0, lag_mean = 0;
+
+  for (int k = 0; k < nb; ++k) {
+    const BladeState& bs = in.blades[k];
+    const double psi = in.azimuth + 2.0 * std::numbers::pi * k / nb;
+    const double spsi = std::sin(psi), cpsi = std::cos(psi);
+    const double P = psi + bs.lag;
+    const double sP = std::sin(P), cP = std::cos(P);
+    const double sb = std::sin(bs.flap), cb = std::cos(bs.flap);
+    const Vec3 Er(-cP, sP, 0), Et(sP, cP, 0);
+    const Vec3 er(-cpsi, spsi, 0), et(spsi, cpsi, 0);
+    const Vec3 eb = cb * Er + sb * e_up;
+    const Vec3 ebeta = -sb * Er + cb * e_up;  // de_b/dbeta, also the section normal
+    const Vec3 ezeta = cb * Et;               // de_b/dzeta
+    const double Pdot = bs.lag_rate + omega;
+    // shaft-relative first and second derivatives (second without beta'', zeta'')
+    const Vec3 eb_dot = bs.flap_rate * ebeta + Pdot * ezeta;
+    const Vec3 eb_dd0 = -cb * (bs.flap_rate * bs.flap_rate + Pdot * Pdot) * Er - 2.0 * sb * bs.flap_rate * Pdot * Et -
+                        sb * bs.flap_rate * bs.flap_rate * e_up;
+    const Vec3 h = e * er;
+    const Vec3 h_dot = e * omega * et;
+    const Vec3 h_dd = -e * omega * omega * er;
+    // inertial accelerations, without beta'' and zeta'' terms
+    const Vec3 a_b0 = eb_dd0 + 2.0 * w.cross(eb_dot) + w.cross(w.cross(eb));
+    const Vec3 a_h = h_dd + 2.0 * w.cross(h_dot) + w.cross(w.cross(h + in.hub_from_cg));
+
+    // blade pitch at the blade's azimuth (swashplate phase DELSP)
+    const double theta_root = in.theta0 + in.theta1c * std::cos(psi + d.swashplate_phase) +
+                              in.theta1s * std::sin(psi + d.swashplate_phase) - std::tan(d.delta3) * bs.flap;
+
+    double Qb = 0, Qz = 0;
+    Vec3 f_blade = Vec3::Zero(), m_blade = Vec3::Zero();  // aero about the hub
+    for (int j = 0; j < ns; ++j) {
+      const std::size_t idx = static_cast<std::size_t>(k * ns + j);
+      const double s = d.segment_radius[j];
+      const Vec3 rho = h + s * eb;  // from the hub
+      out.segment_position[idx] = rho;
+      const Vec3 v_seg = in.hub_velocity + w.cross(rho) + h_dot + s * eb_dot;
+      const double r_over_R = (e + s * cb) / R;
+      const double lam = in.lambda0 + r_over_R * (in.lambda1s * sP + in.lambda1c * cP);
+      Vec3 air(0, 0, lam * tip_speed);  // induced flow, downward
+      if (in.external_air_velocity) air += in.external_air_velocity[idx];
+      const Vec3 W = air - v_seg;  // air relative to the segment
+      const double UT = -W.dot(Et), UP = -W.dot(ebeta);
+      const double U2sq = UT * UT + UP * UP;
+      const double U2 = std::sqrt(U2sq);
+      Vec3 F = Vec3::Zero();
+      if (U2 > 1e-9) {
+        const double alpha = theta_root + d.segment_twist[j] - std::atan2(UP, UT);
+        const SectionCoefficients c = section_coefficients(d, alpha, U2 / in.speed_of_sound);
+        const double k_seg = 0.5 * in.density * d.chord * d.segment_width[j] * U2;
+        F = k_seg * (c.cl * (UT * ebeta - UP * Et) + c.cd * W);
+      }
+      out.segment_force[idx] = F;
+      Qb += s * F.dot(ebeta);
+      Qz += s * F.dot(ezeta);
+      f_blade += F;
+      m_blade += rho.cross(F);
+      const double f_up = F.dot(e_up);
+      thrust += f_up;
+      c1s += f_up * r_over_R * sP;
+      c1c += f_up * r_over_R * cP;
+    }
+    torque += m_blade.dot(e_up);  // aerodynamic moment about the shaft, + in the sense of rotation is against drag
+
+    // lag damper: force along the damper, F = CLAG * stroke rate (parameters.yaml lag_damper)
+    const double th_d = theta_root;
+    const double hd = 1e-6;
+    const double dd_db = (damper_length(bs.flap + hd, bs.lag, th_d) - damper_length(bs.flap - hd, bs.lag, th_d)) / (2 * hd);
+    const double dd_dz = (damper_length(bs.flap, bs.lag + hd, th_d) - damper_length(bs.flap, bs.lag - hd, th_d)) / (2 * hd);
+    const double damper_force = d.lag_damper_coefficient * (dd_db * bs.flap_rate + dd_dz * bs.lag_rate);
+    Qb += -damper_force * dd_db;
+    Qz += -damper_force * dd_dz - d.lag_spring * (bs.lag + d.lag_spring_zero);
+
+    const Vec3 a_h_eff = a_h - in.gravity;
+    const double flap_acc = (Qb - Sb * ebeta.dot(a_h_eff) - Ib * ebeta.dot(a_b0)) / Ib;
+    const double lag_acc = (Qz - Sb * ezeta.dot(a_h_eff) - Ib * ezeta.dot(a_b0)) / (Ib * cb * cb);
+    out.blade_rates[static_cast<std::size_t>(k)] = {bs.flap_rate, bs.lag_rate, flap_acc, lag_acc};
+
+    // inertial reaction of the blade's motion relative to the shaft
+    const Vec3 eb_dd = eb_dd0 + flap_acc * ebeta + lag_acc * ezeta;
+    const Vec3 hinge_terms = h_dd + 2.0 * w.cross(h_dot);
+    const Vec3 blade_terms = eb_dd + 2.0 * w.cross(eb_dot);
+    const Vec3 R0 = in.hub_from_cg + h;
+    const Vec3 f_inertial = -(mb * hinge_terms + Sb * blade_terms);
+    const Vec3 m_inertial = -(R0.cross(mb * hinge_terms + Sb * blade_terms) + eb.cross(Sb * hinge_terms + Ib * blade_terms));
+
+    force += f_blade + f_inertial;
+    moment += in.hub_from_cg.cross(f_blade) + m_blade + m_inertial;
+
+    coning += bs.flap / nb;
+    b1c += 2.0 * bs.flap * cpsi / nb;
+    b1s += 2.0 * bs.flap * spsi / nb;
+    lag_mean += bs.lag / nb;
+  }
+  out.force = force;
+  out.moment = moment;
+  out.thrust = thrust;
+  out.ct = thrust / norm;
+  out.c1s = c1s / (norm);
+  out.c1c = c1c / (norm);
+  out.aero_torque = -torque;
+  out.coning = coning;
+  out.flap_1c = b1c;
+  out.flap_1s = b1s;
+  out.mean_lag = lag_mean;
+}
+
+}  // namespace rotorship::flightsim
