@@ -226,6 +226,7 @@ class Reader {
 
  private:
   void read_format() {
+    m_c.skip_ws();
     const std::size_t at = m_c.pos();
     const std::string version(m_c.token("the MSH version"));
     if (version == "4.1") m_v4 = true;
@@ -314,7 +315,7 @@ class Reader {
     get_size("the minimum element tag");
     get_size("the maximum element tag");
     for (std::uint64_t b = 0; b < nblocks; ++b) {
-      const std::size_t at = m_c.pos();
+      const std::size_t at = here();
       const int dim = get_int("the entity dimension of an element block");
       const int entity = get_int("the entity tag of an element block");
       const int type = get_int("the element type of a block");
@@ -335,7 +336,7 @@ class Reader {
         }
       }
       for (std::uint64_t i = 0; i < n; ++i) {
-        const std::size_t where = m_c.pos();
+        const std::size_t where = here();
         get_size("an element tag");
         if (type == type_tetrahedron) {
           std::array<std::uint64_t, 4> t{};
@@ -388,7 +389,7 @@ class Reader {
     }
     std::uint64_t done = 0;
     while (done < n) {
-      const std::size_t at = m_c.pos();
+      const std::size_t at = here();
       int type = 0, ntags = 0;
       std::uint64_t follow = 1;
       if (m_binary) {
@@ -398,7 +399,7 @@ class Reader {
         if (follow == 0 || follow > n - done) m_c.fail_at(at, "element block of " + std::to_string(follow) + " elements overruns the count " + std::to_string(n));
       }
       for (std::uint64_t e = 0; e < follow; ++e) {
-        const std::size_t where = m_c.pos();
+        const std::size_t where = here();
         get_int("an element tag");
         if (!m_binary) {
           type = m_c.number<int>("an element type");
@@ -444,24 +445,36 @@ class Reader {
 
   TetMesh assemble() {
     TetMesh m;
-    std::vector<std::int64_t> renumber(m_raw.nodes.size(), -1);
+    // Resolve tags to file-order indices, then keep the used nodes in file order.
     auto resolve = [&](std::uint64_t tag, std::size_t where, const char* what) {
       const std::int64_t raw = m_raw.index.find(tag);
       if (raw < 0) {
         m_c.set_binary(m_binary);
         m_c.fail_at(where, std::string(what) + " uses node tag " + std::to_string(tag) + ", which is not in $Nodes");
       }
-      std::int64_t& r = renumber[static_cast<std::size_t>(raw)];
-      if (r < 0) {
-        r = static_cast<std::int64_t>(m.nodes.size());
-        m.nodes.push_back(m_raw.nodes[static_cast<std::size_t>(raw)]);
-      }
-      return r;
+      return raw;
     };
+    std::vector<char> used(m_raw.nodes.size(), 0);
+    for (std::size_t i = 0; i < m_raw.tets.size(); ++i)
+      for (auto& v : m_raw.tets[i]) {
+        v = static_cast<std::uint64_t>(resolve(v, m_raw.tet_where[i], "a tetrahedron"));
+        used[v] = 1;
+      }
+    for (std::size_t i = 0; i < m_raw.faces.size(); ++i)
+      for (auto& v : m_raw.faces[i]) {
+        v = static_cast<std::uint64_t>(resolve(v, m_raw.face_where[i], "a boundary triangle"));
+        used[v] = 1;
+      }
+    std::vector<std::int64_t> renumber(m_raw.nodes.size(), -1);
+    for (std::size_t i = 0; i < used.size(); ++i)
+      if (used[i]) {
+        renumber[i] = static_cast<std::int64_t>(m.nodes.size());
+        m.nodes.push_back(m_raw.nodes[i]);
+      }
     m.tets.reserve(m_raw.tets.size());
     for (std::size_t i = 0; i < m_raw.tets.size(); ++i) {
       std::array<std::int64_t, 4> t{};
-      for (int k = 0; k < 4; ++k) t[k] = resolve(m_raw.tets[i][k], m_raw.tet_where[i], "a tetrahedron");
+      for (int k = 0; k < 4; ++k) t[k] = renumber[m_raw.tets[i][k]];
       if (signed_volume6(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]], m.nodes[t[3]]) < 0.0) std::swap(t[2], t[3]);
       m.tets.push_back(t);
     }
@@ -476,11 +489,17 @@ class Reader {
     m.boundary_faces.reserve(m_raw.faces.size());
     for (std::size_t i = 0; i < m_raw.faces.size(); ++i) {
       std::array<std::int64_t, 3> f{};
-      for (int k = 0; k < 3; ++k) f[k] = resolve(m_raw.faces[i][k], m_raw.face_where[i], "a boundary triangle");
+      for (int k = 0; k < 3; ++k) f[k] = renumber[m_raw.faces[i][k]];
       m.boundary_faces.push_back(f);
       m.boundary_face_group.push_back(group_of.at(m_raw.face_physical[i]));
     }
     return m;
+  }
+
+  /// Position of the next value (after white space in ASCII), for messages.
+  std::size_t here() {
+    if (!m_binary) m_c.skip_ws();
+    return m_c.pos();
   }
 
   // ASCII or binary scalar reads of MSH 4.1 blocks.

@@ -1,0 +1,12 @@
+set(cfd_mesh_test_sources
+  test_gmsh_reader.cpp
+  test_mesh_check.cpp
+  test_mesh_generator.cpp
+)
+if(TARGET rotorship_case)
+  list(APPEND cfd_mesh_test_sources test_mesh_cache.cpp)
+endif()
+rotorship_add_catch_test(test_cfd_mesh
+  SOURCES ${cfd_mesh_test_sources}
+  LIBS rotorship_cfd_mesh Gmsh::Gmsh
+  LABELS unit cfd_mesh)

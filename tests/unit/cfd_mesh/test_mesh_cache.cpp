@@ -1,0 +1,161 @@
+// The case keys of the mesh, mesh_spec_from_case, load_case_mesh and its cache.
+
+#include <catch2/catch.hpp>
+
+#include "cfd/mesh/gmsh_writer.hpp"
+#include "cfd/mesh/mesh_cache.hpp"
+#include "cfd/mesh/mesh_keys.hpp"
+#include "coupling/case/common_keys.hpp"
+#include "coupling/units/units.hpp"
+#include "test_support.hpp"
+
+namespace rm = rotorship::cfd::mesh;
+namespace cf = rotorship::casefile;
+namespace units = rotorship::units;
+using rm::test::TempDir;
+
+namespace {
+
+cf::Schema schema() {
+  cf::Schema s;
+  cf::declare_common_keys(s);
+  rm::declare_cfd_mesh_keys(s);
+  return s;
+}
+
+const char* const small_case = R"(case:
+  name: mesh-test
+coupling:
+  duration: 1 s
+cfd:
+  domain:
+    x: [-130 ft, 130 ft]
+    y: [-130 ft, 200 ft]
+    height: 100 ft
+  boxes:
+    - group: hangar
+      x: [-50 ft, 50 ft]
+      y: [-60 ft, 0 ft]
+      height: 40 ft
+  mesh:
+    cell_size: 6 m
+    refinement:
+      - center: [0 ft, 50 ft, -30 ft]
+        half_size: [20 ft, 20 ft, 15 ft]
+        cell_size: 1.5 m
+)";
+
+std::string case_error(const std::string& text, const cf::Schema& s) {
+  try {
+    rm::mesh_spec_from_case(cf::CaseFile::parse(text, "bad.yaml", s));
+  } catch (const cf::CaseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("mesh_spec_from_case reads the geometry in SI", "[cfd_mesh][mesh_keys]") {
+  const cf::Schema s = schema();
+  const cf::CaseFile c = cf::CaseFile::parse(small_case, "small.yaml", s);
+  const rm::MeshGenSpec spec = rm::mesh_spec_from_case(c);
+  CHECK(spec.x_min == Approx(-130 * units::ft));
+  CHECK(spec.y_max == Approx(200 * units::ft));
+  CHECK(spec.height == Approx(100 * units::ft));
+  CHECK(spec.cell_size == 6.0);
+  CHECK(spec.size_gradient == 0.2);
+  CHECK(spec.algorithm == rm::Algorithm3D::hxt);
+  CHECK(spec.target_cells == 0);
+  REQUIRE(spec.boxes.size() == 1);
+  CHECK(spec.boxes[0].group == "hangar");
+  CHECK(spec.boxes[0].x_max == Approx(50 * units::ft));
+  CHECK(spec.boxes[0].height == Approx(12.192));
+  REQUIRE(spec.refinements.size() == 1);
+  CHECK(spec.refinements[0].center[2] == Approx(-30 * units::ft));
+  CHECK(spec.refinements[0].cell_size == 1.5);
+  CHECK_FALSE(rm::case_reads_mesh_file(c));
+}
+
+TEST_CASE("mesh_spec_from_case names missing and inconsistent keys", "[cfd_mesh][mesh_keys]") {
+  const cf::Schema s = schema();
+  std::string no_size = small_case;
+  no_size.replace(no_size.find("    cell_size: 6 m\n"), 19, "");
+  CHECK_THAT(case_error(no_size, s), Catch::Contains("cfd.mesh.cell_size") && Catch::Contains("required to generate"));
+  std::string bad_range = small_case;
+  bad_range.replace(bad_range.find("[-130 ft, 130 ft]"), 17, "[130 ft, -130 ft]");
+  CHECK_THAT(case_error(bad_range, s), Catch::Contains("cfd.domain.x") && Catch::Contains("expected [min, max]"));
+  std::string outside = small_case;
+  outside.replace(outside.find("height: 40 ft"), 13, "height: 140 ft");
+  CHECK_THAT(case_error(outside, s), Catch::Contains("bad.yaml:") && Catch::Contains("cfd.boxes[0]") &&
+                                         Catch::Contains("must lie strictly inside the domain"));
+}
+
+TEST_CASE("load_case_mesh generates once, then the cache returns the identical mesh", "[cfd_mesh][mesh_cache]") {
+  TempDir dir("cache");
+  rm::test::write_text(dir / "case.yaml", small_case);
+  const cf::Schema s = schema();
+  const cf::CaseFile c = cf::CaseFile::load(dir / "case.yaml", s);
+  rm::MeshSource first, second;
+  const rm::TetMesh a = rm::load_case_mesh(c, dir / "cache", &first);
+  const rm::TetMesh b = rm::load_case_mesh(c, dir / "cache", &second);
+  CHECK(first.generated);
+  CHECK_FALSE(first.cache_hit);
+  CHECK(second.cache_hit);
+  CHECK(first.file == second.file);
+  CHECK(first.file.filename() == rm::mesh_cache_key(rm::mesh_spec_from_case(c)) + ".msh");
+  CHECK(a.nodes == b.nodes);
+  CHECK(a.tets == b.tets);
+  CHECK(a.boundary_faces == b.boundary_faces);
+  CHECK(a.boundary_face_group == b.boundary_face_group);
+  CHECK(a.group_names == b.group_names);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "cache")) ++entries;
+  CHECK(entries == 1);  // the .msh only, no temporary file
+}
+
+TEST_CASE("mesh_cache_key changes with every generation input", "[cfd_mesh][mesh_cache]") {
+  const cf::Schema s = schema();
+  const rm::MeshGenSpec base = rm::mesh_spec_from_case(cf::CaseFile::parse(small_case, "small.yaml", s));
+  const std::string k = rm::mesh_cache_key(base);
+  CHECK(k.size() == 16);
+  rm::MeshGenSpec t = base;
+  t.threads = 2;  // not an input of the mesh's definition
+  CHECK(rm::mesh_cache_key(t) == k);
+  t = base, t.cell_size = std::nextafter(t.cell_size, 10.0);
+  CHECK(rm::mesh_cache_key(t) != k);
+  t = base, t.boxes[0].group = "hangar2";
+  CHECK(rm::mesh_cache_key(t) != k);
+  t = base, t.refinements[0].center[1] += 1e-9;
+  CHECK(rm::mesh_cache_key(t) != k);
+  t = base, t.algorithm = rm::Algorithm3D::delaunay;
+  CHECK(rm::mesh_cache_key(t) != k);
+  t = base, t.target_cells = 100000;
+  CHECK(rm::mesh_cache_key(t) != k);
+}
+
+TEST_CASE("load_case_mesh reads cfd.mesh.file relative to the case file", "[cfd_mesh][mesh_cache]") {
+  TempDir dir("mesh_file");
+  std::filesystem::create_directories(dir / "sub");
+  rm::TetMesh m;
+  m.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}};
+  m.tets = {{0, 1, 3, 2}};
+  m.group_names = {"ground"};
+  m.boundary_faces = {{0, 1, 2}};
+  m.boundary_face_group = {0};
+  rm::write_gmsh(m, dir / "sub" / "given.msh");
+  rm::test::write_text(dir / "sub" / "case.yaml", "case:\n  name: f\ncoupling:\n  duration: 1 s\ncfd:\n  mesh:\n    file: given.msh\n");
+  const cf::Schema s = schema();
+  const cf::CaseFile c = cf::CaseFile::load(dir / "sub" / "case.yaml", s);
+  CHECK(rm::case_reads_mesh_file(c));
+  rm::MeshSource src;
+  const rm::TetMesh r = rm::load_case_mesh(c, dir / "cache", &src);
+  CHECK(src.file == dir / "sub" / "given.msh");
+  CHECK_FALSE(src.generated);
+  CHECK(r.tets == m.tets);
+  CHECK_FALSE(std::filesystem::exists(dir / "cache"));
+
+  rm::test::write_text(dir / "sub" / "case2.yaml", "case:\n  name: f\ncoupling:\n  duration: 1 s\ncfd:\n  mesh:\n    file: nothere.msh\n");
+  const cf::CaseFile c2 = cf::CaseFile::load(dir / "sub" / "case2.yaml", s);
+  CHECK_THROWS_WITH(rm::load_case_mesh(c2, dir / "cache"), Catch::Contains("case2.yaml:7") && Catch::Contains("nothere.msh' does not exist"));
+}

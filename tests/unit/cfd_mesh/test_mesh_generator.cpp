@@ -1,0 +1,150 @@
+// generate_mesh: a small hangar domain in the Earth frame (z down), its
+// volume and group areas against the geometry, refinement, the cell-count
+// model and the target cell count.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+
+#include "cfd/mesh/mesh_check.hpp"
+#include "cfd/mesh/mesh_generator.hpp"
+#include "cfd/mesh/mesh_stats.hpp"
+#include "cfd/mesh/tet_geometry.hpp"
+
+namespace rm = rotorship::cfd::mesh;
+
+namespace {
+
+// A reduced hangar case: the hangar's east (downwind) face at y = 0.
+rm::MeshGenSpec small_hangar() {
+  rm::MeshGenSpec s;
+  s.x_min = -40, s.x_max = 40;
+  s.y_min = -40, s.y_max = 60;
+  s.height = 30;
+  s.cell_size = 6;
+  s.boxes.push_back({"hangar", -15, 15, -18, 0, 12.192});
+  s.refinements.push_back({{0, 15, -9}, {6, 6, 5}, 1.5});
+  s.threads = 1;
+  return s;
+}
+
+double area_of(const rm::MeshStats& st, const std::string& name) {
+  for (const auto& g : st.groups)
+    if (g.name == name) return g.area;
+  FAIL("no group " << name);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("generate_mesh: hangar domain volume, group areas and orientation match the geometry", "[cfd_mesh][generator]") {
+  const rm::MeshGenSpec s = small_hangar();
+  const rm::TetMesh m = rm::generate_mesh(s);
+  const rm::MeshStats st = rm::mesh_stats(m);
+  const auto& h = s.boxes[0];
+  const double dx = s.x_max - s.x_min, dy = s.y_max - s.y_min;
+  const double hx = h.x_max - h.x_min, hy = h.y_max - h.y_min;
+  CHECK(st.volume == Approx(dx * dy * s.height - hx * hy * h.height).epsilon(1e-9));
+  CHECK(area_of(st, "ground") == Approx(dx * dy - hx * hy).epsilon(1e-9));
+  CHECK(area_of(st, "hangar") == Approx(hx * hy + 2 * (hx + hy) * h.height).epsilon(1e-9));
+  CHECK(area_of(st, "south") == Approx(dy * s.height).epsilon(1e-9));
+  CHECK(area_of(st, "north") == Approx(dy * s.height).epsilon(1e-9));
+  CHECK(area_of(st, "west") == Approx(dx * s.height).epsilon(1e-9));
+  CHECK(area_of(st, "east") == Approx(dx * s.height).epsilon(1e-9));
+  CHECK(area_of(st, "top") == Approx(dx * dy).epsilon(1e-9));
+  CHECK(m.group_names == std::vector<std::string>{"ground", "hangar", "south", "north", "west", "east", "top"});
+
+  // Earth frame, z down: air above the ground at z < 0, top at z = -height.
+  for (const auto& p : m.nodes) REQUIRE((p[2] <= 1e-9 && p[2] >= -s.height - 1e-9));
+  const double tol = 1e-9;
+  for (std::size_t f = 0; f < m.boundary_faces.size(); ++f) {
+    const std::string& g = m.group_names[static_cast<std::size_t>(m.boundary_face_group[f])];
+    for (auto v : m.boundary_faces[f]) {
+      const rm::Point& p = m.nodes[static_cast<std::size_t>(v)];
+      INFO("group " << g << " node " << p[0] << " " << p[1] << " " << p[2]);
+      if (g == "ground") REQUIRE(std::abs(p[2]) < tol);
+      if (g == "top") REQUIRE(std::abs(p[2] + s.height) < tol);
+      if (g == "north") REQUIRE(std::abs(p[0] - s.x_max) < tol);
+      if (g == "south") REQUIRE(std::abs(p[0] - s.x_min) < tol);
+      if (g == "east") REQUIRE(std::abs(p[1] - s.y_max) < tol);
+      if (g == "west") REQUIRE(std::abs(p[1] - s.y_min) < tol);
+      if (g == "hangar")
+        REQUIRE((p[0] > h.x_min - tol && p[0] < h.x_max + tol && p[1] > h.y_min - tol && p[1] < h.y_max + tol &&
+                 p[2] > -h.height - tol && p[2] < tol));
+    }
+  }
+  for (std::size_t c = 0; c < m.tets.size(); ++c) REQUIRE(rm::tet_volume(m, c) > 0.0);
+  const rm::MeshCheck check = rm::check_mesh(m, m.group_names);
+  INFO(check.report("generated"));
+  CHECK(check.ok());
+  CHECK(st.min_quality > 0.1);
+}
+
+TEST_CASE("generate_mesh: cells in a refinement box are finer by the size ratio cubed", "[cfd_mesh][generator]") {
+  rm::MeshGenSpec s;
+  s.x_min = 0, s.x_max = 60, s.y_min = 0, s.y_max = 60, s.height = 40;
+  s.cell_size = 4;
+  s.refinements.push_back({{30, 30, -20}, {6, 6, 6}, 1.0});
+  const rm::TetMesh m = rm::generate_mesh(s);
+  const double blend = (s.cell_size - 1.0) / s.size_gradient;  // 15 m
+  double vin = 0, vout = 0;
+  std::size_t nin = 0, nout = 0;
+  for (std::size_t c = 0; c < m.tets.size(); ++c) {
+    const rm::Point p = rm::tet_centroid(m, c);
+    const double d = std::max({std::abs(p[0] - 30) - 6, std::abs(p[1] - 30) - 6, std::abs(p[2] + 20) - 6});
+    if (d < -1.0) vin += rm::tet_volume(m, c), ++nin;
+    if (d > blend + 2.0) vout += rm::tet_volume(m, c), ++nout;
+  }
+  REQUIRE(nin > 1000);
+  REQUIRE(nout > 100);
+  const double ratio = (vout / nout) / (vin / nin);
+  INFO("mean cell volume outside / inside = " << ratio << " (sizes 4 m / 1 m: 64 expected)");
+  CHECK(ratio > 64.0 / 2.0);
+  CHECK(ratio < 64.0 * 2.0);
+}
+
+TEST_CASE("estimate_cells: the cell-count model matches HXT and Delaunay on a uniform box", "[cfd_mesh][generator]") {
+  rm::MeshGenSpec s;
+  s.x_min = 0, s.x_max = 40, s.y_min = 0, s.y_max = 30, s.height = 20;
+  s.cell_size = 1.6;
+  const double expected = 40.0 * 30 * 20 / (rm::tet_volume_factor(rm::Algorithm3D::hxt) * std::pow(1.6, 3));
+  CHECK(rm::estimate_cells(s) == Approx(expected).epsilon(1e-9));
+  for (auto algorithm : {rm::Algorithm3D::hxt, rm::Algorithm3D::delaunay}) {
+    s.algorithm = algorithm;
+    if (algorithm == rm::Algorithm3D::delaunay) s.cell_size = 2.4;  // Delaunay is ~10x slower
+    const rm::TetMesh m = rm::generate_mesh(s);
+    const double ratio = static_cast<double>(m.tets.size()) / rm::estimate_cells(s);
+    INFO((algorithm == rm::Algorithm3D::hxt ? "HXT" : "Delaunay") << ": " << m.tets.size() << " cells, "
+                                                                     << ratio << " of the estimate");
+    CHECK(ratio > 0.85);
+    CHECK(ratio < 1.15);
+  }
+}
+
+TEST_CASE("generate_mesh: target_cells scales the sizes to within 25 % of the target", "[cfd_mesh][generator]") {
+  // Justification of 25 %: the first pass is sized by estimate_cells (within
+  // ~15 % on uniform meshes, more with blend layers and obstacles); a pass off
+  // by more than 20 % is rescaled by (N/target)^(1/3) and meshed again, and
+  // the count then follows the scale as s^-3 to a few %.
+  rm::MeshGenSpec s = small_hangar();
+  s.target_cells = 40000;
+  rm::MeshGenReport report;
+  const rm::TetMesh m = rm::generate_mesh(s, &report);
+  const double ratio = static_cast<double>(m.tets.size()) / 40000.0;
+  INFO(m.tets.size() << " cells, scale " << report.size_scale << ", passes " << report.passes);
+  CHECK(ratio > 0.75);
+  CHECK(ratio < 1.25);
+  CHECK(report.size_scale < 1.0);  // 40k cells need finer sizes than the spec's ~10k
+}
+
+TEST_CASE("generate_mesh: validation names what is wrong", "[cfd_mesh][generator]") {
+  rm::MeshGenSpec s = small_hangar();
+  s.boxes[0].x_max = 50;  // through the north side
+  CHECK_THROWS_WITH(rm::generate_mesh(s), Catch::Contains("box 0 ('hangar'): must lie strictly inside the domain"));
+  s = small_hangar();
+  s.boxes[0].group = "ground";
+  CHECK_THROWS_WITH(rm::generate_mesh(s), Catch::Contains("group name 'ground' is reserved"));
+  s = small_hangar();
+  s.refinements[0].cell_size = 10;
+  CHECK_THROWS_WITH(rm::generate_mesh(s), Catch::Contains("refinement 0: cell_size is larger than the far-field"));
+}
