@@ -1,0 +1,134 @@
+// Rotor sources split across ranks: a box mesh's cells dealt to the ranks by
+// slabs in x (the solver's partitioner is not needed), a blade segment and an
+// actuator disk straddling the cut. Checks, on any number of ranks:
+//  - sum over all ranks of f V equals the segment's force to round-off;
+//  - every cell's force density equals the one-rank (serial) value to round-off;
+//  - the disk's thrust equals the serial thrust.
+// Exit status 0 on success, 1 with messages otherwise.
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "cfd/source/actuator_disk.hpp"
+#include "cfd/source/blade_segment_source.hpp"
+#include "tests/unit/cfd_source/box_cells.hpp"
+
+using namespace rotorship::cfd::source;
+using rotorship::cfd::source::testing::BoxCells;
+using rotorship::cfd::source::testing::make_box_cells;
+
+namespace {
+
+int g_failures = 0;
+
+void expect(bool ok, const char* what, double got, double want, int rank) {
+  if (!ok) {
+    ++g_failures;
+    std::fprintf(stderr, "rank %d: FAILED %s: got %.17g, expected %.17g\n", rank, what, got, want);
+  }
+}
+
+rotorship::cfd::mesh::BoxMeshSpec spec() {
+  rotorship::cfd::mesh::BoxMeshSpec s;
+  s.lower = {-8.0, -8.0, -2.0};
+  s.upper = {8.0, 8.0, 2.0};
+  s.nx = 32;
+  s.ny = 24;
+  s.nz = 8;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+
+  // This rank's slab: x in [x0 + rank w, x0 + (rank + 1) w); the cuts pass
+  // through x = 0 for two ranks, where the segment and the hub sit.
+  const double w = 16.0 / size;
+  const double lo = -8.0 + rank * w, hi = -8.0 + (rank + 1) * w;
+  BoxCells mine = make_box_cells(spec(), 1.225, [&](const Vec3& x) {
+    return x[0] >= lo && (x[0] < hi || rank == size - 1);
+  });
+  mine.sum_over_ranks = [](std::span<double> v) {
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  };
+  BoxCells serial = make_box_cells(spec());
+  auto field = [](const Vec3& x) { return Vec3{0.5 * x[1], -0.3 * x[0], 9.0 + 0.2 * x[0] - 0.1 * x[1]}; };
+  mine.set_velocity(field);
+  serial.set_velocity(field);
+
+  // A segment straddling the cut at x = 0.
+  rotorship::protocol::RotorState st;
+  st.name = "main";
+  st.shaft_axis = {0.0, 0.0, -1.0};
+  st.rotor_speed = 27.0;
+  st.radius = 8.0;
+  rotorship::protocol::BladeSegmentLoad seg;
+  seg.position = {0.01, 3.0, 0.05};
+  seg.chord = 0.9;
+  seg.span = 0.5;
+  seg.force = {120.0, -40.0, 800.0};
+  st.segments.push_back(seg);
+
+  BladeSegmentSource part(BladeSegmentParams{}), one(BladeSegmentParams{});
+  part.set_loads(st, 0.0);
+  one.set_loads(st, 0.0);
+  std::vector<Vec3> f_part(mine.size(), Vec3{0, 0, 0}), f_one(serial.size(), Vec3{0, 0, 0});
+  part.add_force_density(mine.view(), f_part);
+  one.add_force_density(serial.view(), f_one);
+  double sum[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    for (int k = 0; k < 3; ++k) sum[k] += f_part[i][k] * mine.volume[i];
+  double local_share = std::abs(sum[2]);
+  MPI_Allreduce(MPI_IN_PLACE, sum, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  for (int k = 0; k < 3; ++k)
+    expect(std::abs(sum[k] - seg.force[k]) < 1e-13 * 800.0, "segment: sum over ranks of f V = F", sum[k], seg.force[k], rank);
+  if (size > 1) expect(local_share > 0.05 * 800.0, "segment straddles the ranks (this rank's share)", local_share, 800.0, rank);
+
+  // Each of this rank's cells against the serial value (same cells, same order within the slab).
+  std::size_t j = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    const Vec3& x = serial.centroid[i];
+    if (!(x[0] >= lo && (x[0] < hi || rank == size - 1))) continue;
+    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(f_part[j][k] - f_one[i][k]));
+    ++j;
+  }
+  double peak = 0.0;
+  for (const auto& f : f_one) peak = std::max(peak, std::abs(f[2]));
+  expect(worst <= 1e-13 * peak, "segment: partitioned f equals serial f", worst, 0.0, rank);
+
+  // Actuator disk with its hub on the cut.
+  ActuatorDiskParams p;
+  p.name = "main";
+  p.blade.blades = 4;
+  p.blade.radius = 7.0;
+  p.blade.chord = 1.003;
+  p.blade.collective = 0.0523599;
+  p.blade.airfoil.zero_lift_angle = -0.0349066;
+  p.rotor_speed = 33.0;
+  p.gaussian_width = 0.8;
+  ActuatorDiskSource disk_part(p), disk_one(p);
+  std::vector<Vec3> d_part(mine.size(), Vec3{0, 0, 0}), d_one(serial.size(), Vec3{0, 0, 0});
+  disk_part.add_force_density(mine.view(), d_part);
+  disk_one.add_force_density(serial.view(), d_one);
+  expect(std::abs(disk_part.loads().thrust - disk_one.loads().thrust) < 1e-12 * disk_one.loads().thrust,
+         "disk: partitioned thrust equals serial", disk_part.loads().thrust, disk_one.loads().thrust, rank);
+  double dz = 0.0;
+  for (std::size_t i = 0; i < mine.size(); ++i) dz += d_part[i][2] * mine.volume[i];
+  MPI_Allreduce(MPI_IN_PLACE, &dz, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  expect(std::abs(dz - disk_one.loads().thrust) < 1e-12 * disk_one.loads().thrust, "disk: sum over ranks of f_z V = T",
+         dz, disk_one.loads().thrust, rank);
+
+  int failures = g_failures;
+  MPI_Allreduce(MPI_IN_PLACE, &failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (rank == 0) std::printf("rotor sources on %d rank(s): %s\n", size, failures == 0 ? "passed" : "FAILED");
+  MPI_Finalize();
+  return failures == 0 ? 0 : 1;
+}
