@@ -262,7 +262,7 @@ void EulerSolver::apply_sources(double t, Cons* r) {
   m_source_stage = in;
 }
 
-StepInfo EulerSolver::step() {
+StepInfo EulerSolver::step(double dt_limit) {
   using time::SspRk3;
   const std::int32_t n = m_mesh.n_owned;
   m_u0 = m_u;
@@ -286,6 +286,7 @@ StepInfo EulerSolver::step() {
       }
       const double dt_cfl1 = m_comm.min(local);
       if (!(dt > 0.0)) dt = m_params.cfl * dt_cfl1;
+      dt = std::min(dt, dt_limit);
       info.dt = dt;
       info.cfl = dt / dt_cfl1;
       const double total = m_comm.sum_in_rank_order(r2);

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -60,9 +61,9 @@ class EulerSolver {
   void set_initial(const std::function<Prim(const Vec3&)>& state);
   void add_source(std::unique_ptr<source::MomentumSource> s) { m_sources.push_back(std::move(s)); }
 
-  /// One SSP-RK3 step. Collective. Throws PositivityError (state left at the
-  /// start of the failed step: see restore_previous_step()).
-  StepInfo step();
+  /// One SSP-RK3 step of dt = min(fixed or CFL step, dt_limit). Collective.
+  /// Throws PositivityError (see restore_previous_step()).
+  StepInfo step(double dt_limit = std::numeric_limits<double>::infinity());
   void restore_previous_step();
 
   double time() const { return m_time; }

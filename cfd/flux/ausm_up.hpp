@@ -10,8 +10,15 @@
 //           - K_u P5+ P5- (rho_L + rho_R) (f_a a)(u_R - u_L)             (75)
 //   beta = 1/8, alpha = 3/16 (-4 + 5 f_a^2), K_p = 0.25, K_u = 0.75, s = 1.
 // The cut-off Mach number M_inf (Liou's M_co) is the reference Mach number of
-// the flow: with it the dissipation scales so that pressure fluctuations go
-// like M^2 at low Mach, as in the incompressible limit.
+// the flow: with it the velocity-diffusion term p_u of (75) scales like M, so
+// that pressure fluctuations go like M^2 at low Mach (the incompressible limit).
+// Liou also divides the pressure-diffusion term of (73) by f_a; that makes the
+// scheme stiff for explicit time stepping at the acoustic CFL (our closed-box
+// pulse at M_inf = 0.05 blows up at CFL 0.8 within 5 steps). By default f_a
+// therefore scales p_u only, which is the structure of Rieper's low-Mach fix
+// for Roe's scheme (F. Rieper, J. Comput. Phys. 230 (2011) 5263-5287: scale
+// only the normal-velocity jump); `scale_pressure_diffusion` restores Liou's
+// form for steady or implicit use.
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +32,7 @@ struct AusmUpParams {
   double kp = 0.25;
   double ku = 0.75;
   double sigma = 1.0;
+  bool scale_pressure_diffusion = false;  ///< Liou's 1/f_a in the K_p term of (73)
 };
 
 class AusmUp {
@@ -71,7 +79,7 @@ class AusmUp {
       m4m = m2m - 0.125 * q * q;
       p5m = -m2m * (2.0 + mr) - alpha * mr * q * q;
     }
-    const double mp = -(m_p.kp / fa) * std::max(1.0 - m_p.sigma * mbar2, 0.0) * (wr[4] - wl[4]) /
+    const double mp = -(m_p.scale_pressure_diffusion ? m_p.kp / fa : m_p.kp) * std::max(1.0 - m_p.sigma * mbar2, 0.0) * (wr[4] - wl[4]) /
                       (rho_half * a * a);
     const double m_half = m4p + m4m + mp;
     const double pu = -m_p.ku * p5p * p5m * (wl[0] + wr[0]) * (fa * a) * (unr - unl);

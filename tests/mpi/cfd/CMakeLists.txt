@@ -1,0 +1,5 @@
+add_executable(test_cfd_partitioned test_partitioned_equals_serial.cpp)
+target_link_libraries(test_cfd_partitioned PRIVATE rotorship_cfd_flow)
+foreach(n 1 2 3)
+  rotorship_add_mpi_test(cfd_partitioned_equals_serial_${n} test_cfd_partitioned ${n})
+endforeach()

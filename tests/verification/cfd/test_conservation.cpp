@@ -1,0 +1,149 @@
+// Free-stream preservation on a perturbed tet mesh, and global conservation of
+// mass, momentum and energy in a closed box of slip walls, with and without a
+// momentum source (paper eqs. 2-3: f in momentum, f.u in energy).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "cfd/bc/far_field.hpp"
+#include "cfd/bc/slip_wall.hpp"
+#include "coupling/units/units.hpp"
+#include "tests/unit/cfd/test_support.hpp"
+
+using namespace rotorship::cfd;
+using flow::Cons;
+using flow::Prim;
+using flow::Vec3;
+
+namespace {
+
+// A uniform force density inside a sphere: the trivial source of the test.
+class UniformForce final : public source::MomentumSource {
+ public:
+  UniformForce(Vec3 centre, double radius, Vec3 f) : m_c(centre), m_r(radius), m_f(f) {}
+  std::string name() const override { return "uniform-force"; }
+  void update(double t) override { m_t = t; }
+  void add_force_density(const source::CellView& cells, std::span<Vec3> force) override {
+    for (std::size_t i = 0; i < cells.centroid.size(); ++i) {
+      const Vec3& x = cells.centroid[i];
+      const double d2 = (x[0] - m_c[0]) * (x[0] - m_c[0]) + (x[1] - m_c[1]) * (x[1] - m_c[1]) +
+                        (x[2] - m_c[2]) * (x[2] - m_c[2]);
+      if (d2 < m_r * m_r)
+        for (int d = 0; d < 3; ++d) force[i][d] += m_f[d];
+    }
+  }
+ private:
+  Vec3 m_c;
+  double m_r;
+  Vec3 m_f;
+  double m_t = 0.0;
+};
+
+Prim pulse(const Vec3& x) {
+  const double r2 = (x[0] - 0.4) * (x[0] - 0.4) + (x[1] - 0.55) * (x[1] - 0.55) + (x[2] - 0.5) * (x[2] - 0.5);
+  const double g = std::exp(-r2 / 0.02);
+  return {1.2 * (1.0 + 0.1 * g), 20.0 * g, -10.0 * g, 5.0, 1.0e5 * (1.0 + 0.2 * g)};
+}
+
+}  // namespace
+
+TEST_CASE("Free stream is preserved to round-off on a randomly perturbed tet mesh", "[cfd][verification]") {
+  const auto& comm = test::self_comm();
+  mesh::BoxMeshSpec spec;
+  spec.nx = spec.ny = spec.nz = 8;
+  spec.perturbation = 0.2;
+  spec.seed = 11;
+  const auto tm = mesh::make_box_mesh(spec);
+  flow::SolverParams sp;
+  sp.flux.mach_cutoff = 0.1;
+  sp.cfl = 0.8;
+  bc::WindProfile wind;
+  wind.speed = 40.0;
+  wind.from_direction = 240.0 * rotorship::units::deg;
+  const double rho = 1.225, p = 101325.0;
+  auto prob = test::make_problem(
+      tm, sp, [&](const std::string& n) { return std::make_unique<bc::FarField>(n, sp.gas, rho, p, wind); }, comm);
+  const Vec3 u = wind.velocity({0, 0, 0});
+  // A vertical velocity too, so the flow crosses every face obliquely.
+  auto& s = *prob->solver;
+  s.set_initial([&](const Vec3&) { return Prim{rho, u[0], u[1], u[2], p}; });
+  const std::vector<Cons> u0(s.conserved().begin(), s.conserved().end());
+  for (int i = 0; i < 20; ++i) s.step();
+  double worst = 0.0;
+  for (std::size_t c = 0; c < u0.size(); ++c)
+    for (int q = 0; q < 5; ++q) {
+      const double scale = q == 0 ? rho : (q == 4 ? u0[c][4] : rho * 340.0);
+      worst = std::max(worst, std::abs(s.conserved()[c][q] - u0[c][q]) / scale);
+    }
+  INFO("max relative change " << worst);
+  REQUIRE(worst < 1e-12);
+}
+
+TEST_CASE("Closed box of slip walls conserves mass and energy, momentum balances the wall force",
+          "[cfd][verification]") {
+  const auto& comm = test::self_comm();
+  mesh::BoxMeshSpec spec;
+  spec.nx = spec.ny = spec.nz = 8;
+  spec.perturbation = 0.15;
+  const auto tm = mesh::make_box_mesh(spec);
+  flow::SolverParams sp;
+  sp.flux.mach_cutoff = 0.05;
+  sp.reference = {1.2, 340.0, 340.0, 340.0, 1e5};
+  auto prob = test::make_problem(
+      tm, sp, [&](const std::string& n) { return std::make_unique<bc::SlipWall>(n, sp.gas); }, comm);
+  auto& s = *prob->solver;
+  s.set_initial(pulse);
+  const Cons t0 = s.totals();
+  for (int i = 0; i < 50; ++i) s.step();
+  const Cons t1 = s.totals();
+  const Cons out = s.boundary_outflow();
+  REQUIRE(out[0] == 0.0);
+  REQUIRE(out[4] == 0.0);
+  REQUIRE(std::abs(t1[0] - t0[0]) / t0[0] < 1e-14);
+  REQUIRE(std::abs(t1[4] - t0[4]) / t0[4] < 1e-14);
+  // Momentum: d/dt int rho u = -oint p n dA, to round-off of the momentum scale p*A*t.
+  const double scale = 1e5 * 6.0 * s.time();
+  for (int d = 1; d <= 3; ++d) {
+    INFO("component " << d << ": change " << t1[d] - t0[d] << ", wall impulse " << -out[d]);
+    REQUIRE(std::abs(t1[d] - t0[d] + out[d]) / scale < 1e-14);
+    REQUIRE(std::abs(out[d]) / scale > 1e-9);  // the walls do push: the balance is not trivial
+  }
+}
+
+TEST_CASE("A uniform force source adds its impulse to momentum and its work to energy", "[cfd][verification]") {
+  const auto& comm = test::self_comm();
+  mesh::BoxMeshSpec spec;
+  spec.nx = spec.ny = spec.nz = 8;
+  spec.perturbation = 0.1;
+  const auto tm = mesh::make_box_mesh(spec);
+  flow::SolverParams sp;
+  sp.flux.mach_cutoff = 0.05;
+  sp.reference = {1.2, 340.0, 340.0, 340.0, 1e5};
+  auto prob = test::make_problem(
+      tm, sp, [&](const std::string& n) { return std::make_unique<bc::SlipWall>(n, sp.gas); }, comm);
+  auto& s = *prob->solver;
+  const Vec3 f{0.0, 0.0, 2.0e4};  // N/m^3 downwards, a strong "rotor"
+  s.add_source(std::make_unique<UniformForce>(Vec3{0.5, 0.5, 0.5}, 0.3, f));
+  s.set_initial(pulse);
+  const Cons t0 = s.totals();
+  double impulse_expected = 0.0;
+  double v_src = 0.0;
+  for (int c = 0; c < prob->mesh.n_owned; ++c) {
+    const auto& x = prob->mesh.centroid[c];
+    if ((x[0] - 0.5) * (x[0] - 0.5) + (x[1] - 0.5) * (x[1] - 0.5) + (x[2] - 0.5) * (x[2] - 0.5) < 0.09)
+      v_src += prob->mesh.volume[c];
+  }
+  for (int i = 0; i < 40; ++i) s.step();
+  impulse_expected = f[2] * v_src * s.time();
+  const Cons t1 = s.totals();
+  const Cons out = s.boundary_outflow();
+  const Cons src = s.source_input();
+  REQUIRE(src[3] == Approx(impulse_expected).epsilon(1e-13));
+  REQUIRE(std::abs(t1[0] - t0[0]) / t0[0] < 1e-14);
+  const double mscale = 1e5 * 6.0 * s.time();
+  for (int d = 1; d <= 3; ++d) REQUIRE(std::abs(t1[d] - t0[d] + out[d] - src[d]) / mscale < 1e-13);
+  // Energy changes only by the work of the source.
+  REQUIRE(std::abs(src[4]) > 0.0);
+  REQUIRE(std::abs(t1[4] - t0[4] - src[4]) / t0[4] < 1e-14);
+  REQUIRE(std::abs(t1[4] - t0[4]) / std::abs(src[4]) == Approx(1.0).epsilon(1e-9));
+}
