@@ -28,8 +28,8 @@ void declare_rotor_source_keys(casefile::Schema& s) {
            "actuator disk's load: blade-element theory from the local CFD velocity; a prescribed thrust (key thrust) "
            "uniform per area; or the flight simulation's thrust (tail rotor), uniform per area")
       .defaults("blade-element");
-  s.vector3(p + "hub_position", Dimension::length, "hub position at t = 0, Earth frame (x North, y East, z down)")
-      .required();
+  s.vector3(p + "hub_position", Dimension::length,
+            "actuator disk: hub position at t = 0, Earth frame (x North, y East, z down)");
   s.vector3(p + "hub_velocity", Dimension::velocity, "hub velocity (the hub moves through the fixed mesh)")
       .defaults("[0 m/s, 0 m/s, 0 m/s]");
   s.vector3(p + "shaft_axis", Dimension::dimensionless, "shaft direction, pointing in the thrust direction ([0, 0, -1]: up)")
@@ -38,7 +38,7 @@ void declare_rotor_source_keys(casefile::Schema& s) {
       .defaults("[-1, 0, 0]");
   s.choice(p + "rotation_sense", {"counterclockwise", "clockwise"}, "sense of rotation seen from the thrust side")
       .defaults("counterclockwise");
-  s.quantity(p + "radius", Dimension::length, "rotor radius R").required().positive();
+  s.quantity(p + "radius", Dimension::length, "actuator disk: rotor radius R").positive();
   s.quantity(p + "root_cutout", Dimension::length, "root cut-out radius (no load inside)").defaults("0 m").at_least(0.0);
   s.integer(p + "blades", "number of blades (blade-element loading)").at_least(1.0);
   s.quantity(p + "chord", Dimension::length, "constant blade chord (blade-element loading)").positive();
@@ -98,6 +98,9 @@ std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::
     ActuatorDiskParams p;
     p.name = name;
     p.reference_density = density;
+    for (const char* key : {"hub_position", "radius"})
+      if (!item.has(key))
+        throw std::invalid_argument(fmt::format("{}: rotor key '{}' is required for an actuator disk", item.where(), key));
     p.frame.hub_position = item.vector3("hub_position");
     p.frame.hub_velocity = item.vector3("hub_velocity");
     p.frame.shaft_axis = item.vector3("shaft_axis");

@@ -2,3 +2,11 @@ rotorship_add_catch_test(test_cfd_source_unit
   SOURCES test_bemt.cpp test_actuator_disk.cpp test_blade_segments.cpp
   LIBS rotorship_cfd_source rotorship_cfd_mesh
   LABELS unit cfd_source)
+
+# The case-file keys need the lead's reader.
+if(TARGET rotorship_case)
+  rotorship_add_catch_test(test_cfd_source_keys
+    SOURCES test_rotor_keys.cpp
+    LIBS rotorship_cfd_source rotorship_case
+    LABELS unit cfd_source)
+endif()
