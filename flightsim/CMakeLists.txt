@@ -12,12 +12,19 @@ add_library(rotorship_flightsim_model STATIC
   gust/air_velocity_field.cpp
   model/uh60a_model.cpp
   trim/trim.cpp
+  model/simulation.cpp
+  pilot/pilot_model.cpp
+  io/history_writer.cpp
 )
 target_include_directories(rotorship_flightsim_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorship_flightsim_model PUBLIC Eigen3::Eigen yaml-cpp rotorship_units)
 target_compile_definitions(rotorship_flightsim_model PRIVATE ROTORSHIP_SOURCE_DIR="${ROTORSHIP_SOURCE_DIR}")
 
-foreach(sub pilot io app)
+# the case-file reading needs coupling/case (rotorship_case)
+add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp)
+target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case)
+
+foreach(sub app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,0 +1,126 @@
+// rotorship-flightsim CASE.yaml --mode none|one-way|two-way [--out DIR]
+// Trims (Pitt-Peters), prints the trim, writes the linear model, flies the
+// case's trajectory with the pilot model and writes history.csv and a PNG.
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "coupling/units/units.hpp"
+#include "flightsim/io/flightsim_keys.hpp"
+#include "flightsim/io/history_writer.hpp"
+#include "flightsim/model/simulation.hpp"
+#include "flightsim/trim/trim.hpp"
+
+namespace fs = rotorship::flightsim;
+namespace un = rotorship::units;
+
+int main(int argc, char** argv) {
+  CLI::App app{"rotorship-flightsim: UH-60A flight dynamics (GENHEL-style)"};
+  std::string case_path, mode, out_dir;
+  bool no_plot = false;
+  app.add_option("case", case_path, "case file (YAML)")->required();
+  app.add_option("--mode", mode, "coupling mode (default: the case's coupling.mode)")
+      ->check(CLI::IsMember({"none", "one-way", "two-way"}));
+  app.add_option("--out", out_dir, "output directory (default: out/<case name>)");
+  app.add_flag("--no-plot", no_plot, "skip the PNG");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto schema = fs::flightsim_schema();
+    const auto cf = rotorship::casefile::CaseFile::load(case_path, schema);
+    fs::FlightsimCase c = fs::read_flightsim_case(cf);
+    if (!mode.empty()) c.mode = mode;
+    if (out_dir.empty()) out_dir = "out/" + c.name;
+    std::filesystem::create_directories(out_dir);
+    if (c.mode == "one-way")
+      throw std::runtime_error("mode one-way: the airwake database reader (coupling/airwake, target rotorship_airwake) is not in this build yet; run --mode none");
+    if (c.mode == "two-way")
+      throw std::runtime_error("mode two-way: the coupling hookup of rotorship-flightsim is not implemented yet (flightsim/README.md); run --mode none");
+
+    const auto data = fs::load_uh60a_data(c.aircraft_data.empty() ? fs::default_uh60a_directory()
+                                                                    : std::filesystem::path(c.aircraft_data));
+    fs::AircraftConfig cfg;
+    cfg.gross_mass = c.gross_mass;
+    cfg.cg_station_in = {c.cg_fs_in, c.cg_wl_in};
+    cfg.density = c.density;
+    cfg.speed_of_sound = c.speed_of_sound;
+    fs::ModelOptions opt;
+    opt.ground_effect = c.ground_effect && c.mode == "none";
+    const fs::Uh60aModel model(data, cfg, opt);
+    const fs::SteadyWind wind(c.wind);
+
+    fs::TrimTarget target;
+    target.position = c.waypoints.front().position;
+    target.heading = c.waypoints.front().heading;
+    target.velocity_earth = c.ground_speed * fs::Vec3(std::cos(c.track), std::sin(c.track), 0.0);
+    const fs::Trimmer trimmer(model, &wind);
+    const fs::TrimResult trim = trimmer.trim(target);
+    std::printf("trim (%s, %.0f lb, %.1f kt ground speed, wind %.1f kt from %.0f deg), %d Newton iterations\n",
+                c.name.c_str(), c.gross_mass / un::lb, c.ground_speed * un::per_kt, c.wind.speed * un::per_kt,
+                c.wind.from_direction * un::per_deg, trim.iterations);
+    std::printf("  controls: lateral %.3f in, longitudinal %.3f in, collective %.3f in, pedals %.3f in\n",
+                trim.controls.lateral_in, trim.controls.longitudinal_in, trim.controls.collective_in,
+                trim.controls.pedal_in);
+    std::printf("  attitude: roll %.3f deg, pitch %.3f deg; thrust %.0f lbf, lambda0 %.4f, tail rotor %.0f lbf\n",
+                trim.roll * un::per_deg, trim.pitch * un::per_deg, trim.thrust / un::lbf, trim.lambda0,
+                trim.tail_thrust / un::lbf);
+    std::printf("  residuals: max mean acceleration %.2e, max periodicity %.2e\n", trim.max_acceleration_residual,
+                trim.max_periodicity_residual);
+    {
+      const auto lin = trimmer.linearise(trim);
+      std::ofstream(std::filesystem::path(out_dir) / "linear_model.txt") << fs::Trimmer::format_linear(lin);
+      std::printf("  eigenvalues (1/s):");
+      for (int i = 0; i < lin.eigenvalues.size(); ++i)
+        std::printf(" %.3f%+.3fi", lin.eigenvalues[i].real(), lin.eigenvalues[i].imag());
+      std::printf("\n  linear model: %s\n", (std::filesystem::path(out_dir) / "linear_model.txt").c_str());
+    }
+
+    fs::Simulation sim(model, &wind, trim.state, c.step, c.substeps);
+    fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
+    fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
+    const long n_steps = std::lround(c.duration / c.step);
+    const long every = std::max(1L, std::lround(c.output_interval / c.step));
+    fs::StickInputs u = trim.controls;
+    const auto wall0 = std::chrono::steady_clock::now();
+    auto last_print = wall0;
+    for (long n = 0; n <= n_steps; ++n) {
+      const fs::State& x = sim.state();
+      if (c.pilot_on)
+        u = pilot.controls(sim.time(), sim.position(), sim.velocity_earth(), fs::euler_angles(x),
+                           x.segment<3>(fs::idx::rate), c.step);
+      if (n % every == 0) hist.write(sim.time(), x, u, sim.outputs(u));
+      if (n == n_steps) break;
+      sim.step(u);
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_print > std::chrono::seconds(1) || n + 1 == n_steps) {
+        const double wall = std::chrono::duration<double>(now - wall0).count();
+        const double rate = (n + 1) / std::max(wall, 1e-9);
+        std::fprintf(stderr, "\r  t = %7.2f s of %.2f s, %8.0f steps/s, ETA %5.1f s ", sim.time(), c.duration, rate,
+                     (n_steps - n - 1) / rate);
+        last_print = now;
+      }
+    }
+    std::fprintf(stderr, "\n");
+    hist.close();
+    std::printf("history: %s\n", (std::filesystem::path(out_dir) / "history.csv").c_str());
+    if (!no_plot) {
+      const std::string script = std::string(ROTORSHIP_SOURCE_DIR) + "/flightsim/io/plot_history.py";
+      const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir + "/history.csv' '" + out_dir +
+                              "/history.png' '" + c.name + " (" + c.mode + ")'";
+      if (std::system(cmd.c_str()) == 0) std::printf("plot: %s/history.png\n", out_dir.c_str());
+      else std::fprintf(stderr, "warning: the plot failed (%s)\n", cmd.c_str());
+    }
+    return 0;
+  } catch (const rotorship::casefile::CaseError& e) {
+    std::fprintf(stderr, "rotorship-flightsim: case file errors:\n%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorship-flightsim: error: %s\n", e.what());
+    return 1;
+  }
+}

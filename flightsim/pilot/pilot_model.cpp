@@ -1,0 +1,82 @@
+#include "flightsim/pilot/pilot_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rotorship::flightsim {
+
+namespace {
+double wrap_pi(double a) {
+  while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+  while (a < -std::numbers::pi) a += 2 * std::numbers::pi;
+  return a;
+}
+}  // namespace
+
+Trajectory::Trajectory(std::vector<Waypoint> points) : m_points(std::move(points)) {
+  if (m_points.empty()) throw std::invalid_argument("pilot trajectory: no waypoints");
+  for (std::size_t i = 1; i < m_points.size(); ++i)
+    if (!(m_points[i].time > m_points[i - 1].time))
+      throw std::invalid_argument("pilot trajectory: waypoint " + std::to_string(i) + " time " +
+                                  std::to_string(m_points[i].time) + " s is not after waypoint " +
+                                  std::to_string(i - 1) + " time " + std::to_string(m_points[i - 1].time) + " s");
+}
+
+Waypoint Trajectory::at(double t) const {
+  if (m_points.size() == 1 || t <= m_points.front().time) return m_points.front();
+  if (t >= m_points.back().time) return m_points.back();
+  std::size_t i = 0;
+  while (m_points[i + 1].time < t) ++i;
+  const Waypoint &a = m_points[i], &b = m_points[i + 1];
+  const double s = (t - a.time) / (b.time - a.time);
+  Waypoint w;
+  w.time = t;
+  w.position = a.position + s * (b.position - a.position);
+  w.heading = a.heading + s * wrap_pi(b.heading - a.heading);
+  return w;
+}
+
+Vec3 Trajectory::velocity(double t) const {
+  if (m_points.size() == 1 || t < m_points.front().time || t >= m_points.back().time) return Vec3::Zero();
+  std::size_t i = 0;
+  while (m_points[i + 1].time < t) ++i;
+  return (m_points[i + 1].position - m_points[i].position) / (m_points[i + 1].time - m_points[i].time);
+}
+
+PilotModel::PilotModel(PilotGains gains, Trajectory path, PilotTrim trim)
+    : m_g(gains), m_path(std::move(path)), m_trim(trim) {}
+
+StickInputs PilotModel::controls(double t, const Vec3& pos, const Vec3& vel, const Vec3& euler, const Vec3& w,
+                                 double dt) {
+  const Waypoint target = m_path.at(t);
+  const Vec3 v_path = m_path.velocity(t);
+  const double psi = euler.z();
+  const double c = std::cos(psi), s = std::sin(psi);
+  auto to_heading = [&](const Vec3& e) { return Vec3(c * e.x() + s * e.y(), -s * e.x() + c * e.y(), e.z()); };
+  const Vec3 e_pos = to_heading(target.position - pos);
+  m_position_integral += dt * e_pos;
+  const Vec3 v_h = to_heading(vel), vp_h = to_heading(v_path);
+  auto clamp = [](double x, double lim) { return std::clamp(x, -lim, lim); };
+  const double vf_cmd = vp_h.x() + clamp(m_g.position * e_pos.x() + m_g.position_integral * m_position_integral.x(), m_g.max_speed);
+  const double vr_cmd = vp_h.y() + clamp(m_g.position * e_pos.y() + m_g.position_integral * m_position_integral.y(), m_g.max_speed);
+  const double theta_cmd = m_trim.pitch - clamp(m_g.velocity * (vf_cmd - v_h.x()), m_g.max_attitude);
+  const double phi_cmd = m_trim.roll + clamp(m_g.velocity * (vr_cmd - v_h.y()), m_g.max_attitude);
+  StickInputs u = m_trim.controls;
+  u.longitudinal_in += m_g.pitch * (theta_cmd - euler.y()) - m_g.pitch_rate * w.y();
+  u.lateral_in += m_g.roll * (phi_cmd - euler.x()) - m_g.roll_rate * w.x();
+  // height is -z; its rate is -vz
+  const double e_h = -(target.position.z() - pos.z());
+  const double hdot_err = -(v_path.z() - vel.z());
+  m_height_integral += dt * e_h;
+  u.collective_in += m_g.height * e_h + m_g.height_rate * hdot_err + m_g.height_integral * m_height_integral;
+  u.pedal_in += m_g.heading * wrap_pi(target.heading - psi) - m_g.yaw_rate * w.z();
+  u.lateral_in = std::clamp(u.lateral_in, 0.0, 10.0);
+  u.longitudinal_in = std::clamp(u.longitudinal_in, 0.0, 10.0);
+  u.collective_in = std::clamp(u.collective_in, 0.0, 10.0);
+  u.pedal_in = std::clamp(u.pedal_in, 0.0, 5.38);
+  return u;
+}
+
+}  // namespace rotorship::flightsim
