@@ -18,6 +18,7 @@ const char* check_name(Check c) {
 }
 
 [[noreturn]] void bad_flag(std::string_view text, const std::string& file, const std::string& why) {
+  if (!text.empty() && text.back() == '\n') text.remove_suffix(1);
   std::string quoted = one_line(text.substr(0, 120));
   throw ProtocolError(file + ": cannot parse flag '" + quoted + "': " + why +
                       "; expected '<0|1|2> run=<run id> step=<integer>'");

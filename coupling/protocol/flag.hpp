@@ -14,6 +14,8 @@
 #include <string>
 #include <string_view>
 
+#include "coupling/protocol/errors.hpp"
+
 namespace rotorship::protocol {
 
 enum class Check : int {

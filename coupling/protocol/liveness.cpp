@@ -71,15 +71,16 @@ void PeerWatch::fail(const std::string& reason, const std::string& waiting_for) 
                       describe_step(m_last_step) + ") " + reason + "; " + waiting_for + " in " + m_dir.string());
 }
 
-void PeerWatch::check(const std::string& waiting_for) {
+void PeerWatch::check(const std::string& waiting_for, std::int64_t known_step) {
   const auto now = std::chrono::steady_clock::now();
+  if (known_step != k_no_step && (m_last_step == k_no_step || known_step > m_last_step)) m_last_step = known_step;
   const std::filesystem::path alive_path = m_dir / file_name_alive(m_peer);
   if (const auto text = read_file_if_exists(alive_path)) {
     // A half-read alive file cannot happen (atomic rename); a malformed one is an error.
     const AliveRecord alive = parse_alive(*text, alive_path.string());
     if (alive.run != m_run)
       throw ProtocolError(alive_path.string() + ": belongs to run " + alive.run + ", this run is " + m_run);
-    m_last_step = alive.step;
+    if (alive.step != k_no_step && (m_last_step == k_no_step || alive.step > m_last_step)) m_last_step = alive.step;
     if (!m_counter || *m_counter != alive.counter) {
       m_counter = alive.counter;
       m_changed_at = now;

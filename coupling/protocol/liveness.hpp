@@ -55,8 +55,10 @@ class PeerWatch {
             std::chrono::nanoseconds peer_timeout);
 
   /// Throws PeerError naming the peer, its last step and the reason if the
-  /// peer is gone; `waiting_for` ends the message ("while cfd waits for ...").
-  void check(const std::string& waiting_for);
+  /// peer is gone; `waiting_for` ends the message ("cfd waits for ...").
+  /// `known_step` is the peer's last step as this side knows it from the
+  /// exchange itself (the alive file may lag by one heartbeat period).
+  void check(const std::string& waiting_for, std::int64_t known_step = k_no_step);
 
   /// The peer's last step from its alive file (k_no_step if none seen).
   std::int64_t last_step() const { return m_last_step; }

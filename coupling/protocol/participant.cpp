@@ -188,6 +188,11 @@ void Participant::require(Side side, const char* call) const {
                         " participant");
 }
 
+std::int64_t Participant::known_peer_step() const {
+  // The peer has completed every step this side has already completed.
+  return (m_next_step > m_session.restart_step || m_trim_done) ? m_next_step - 1 : k_no_step;
+}
+
 void Participant::set_flag(Side owner, Check check, std::int64_t step) {
   write_file_atomic(m_dir, file_name_flag(owner), format_flag(Flag{check, m_session.run, step}));
 }
@@ -226,7 +231,7 @@ std::string Participant::wait_for_peer_data(Side flag_owner, Check check, std::i
     if (now - m_impl->last_liveness_check >= m_impl->liveness_interval) {
       m_impl->last_liveness_check = now;
       try {
-        m_impl->watch->check(waiting_for);
+        m_impl->watch->check(waiting_for, known_peer_step());
       } catch (const PeerError&) {
         if (flag_ready()) return what;  // it announced, then stopped: the data is there
         throw;
@@ -258,7 +263,7 @@ void Participant::wait_until_taken(const std::string& what) {
     const auto now = Clock::now();
     if (now - m_impl->last_liveness_check >= m_impl->liveness_interval) {
       m_impl->last_liveness_check = now;
-      m_impl->watch->check(waiting_for);
+      m_impl->watch->check(waiting_for, known_peer_step());
     }
   }
 }

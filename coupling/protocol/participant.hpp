@@ -123,6 +123,7 @@ class Participant {
   void require(Side side, const char* call) const;
   std::string wait_for_peer_data(Side flag_owner, Check check, std::int64_t step, const std::string& what);
   void wait_until_taken(const std::string& what);
+  std::int64_t known_peer_step() const;
   void set_flag(Side owner, Check check, std::int64_t step);
   std::string read_data(const std::string& name, std::int64_t step);
 

@@ -34,7 +34,7 @@ ParticipantOptions quick() {
 }
 }  // namespace
 
-TEST_CASE("backoff grows from 50 us by 1.5x to a 20 ms cap and resets", "[protocol][wait]") {
+TEST_CASE("protocol: backoff grows from 50 us by 1.5x to a 20 ms cap and resets", "[protocol][wait]") {
   Backoff b;
   CHECK(b.next() == std::chrono::microseconds(50));
   std::chrono::nanoseconds previous = b.next();
@@ -52,7 +52,7 @@ TEST_CASE("backoff grows from 50 us by 1.5x to a 20 ms cap and resets", "[protoc
   CHECK(b.next() == std::chrono::microseconds(50));
 }
 
-TEST_CASE("two participants exchange trim and 200 steps, every value checked", "[protocol][participant]") {
+TEST_CASE("protocol: two participants exchange trim and 200 steps, every value checked", "[protocol][participant]") {
   TempDir dir;
   SessionSpec spec;
   spec.case_hash = "h";
@@ -96,7 +96,7 @@ TEST_CASE("two participants exchange trim and 200 steps, every value checked", "
     CHECK_FALSE(e.path().filename().string().ends_with(".tmp"));
 }
 
-TEST_CASE("out-of-order calls are refused with the step they expected", "[protocol][participant]") {
+TEST_CASE("protocol: out-of-order calls are refused with the step they expected", "[protocol][participant]") {
   TempDir dir;
   create_session(dir.path(), SessionSpec{});
   // Both sides in this thread (Catch assertions are not thread-safe); only the
@@ -130,7 +130,7 @@ TEST_CASE("out-of-order calls are refused with the step they expected", "[protoc
   CHECK_THROWS_WITH(fs.send_loads(payload::make_loads(1, 1)), Contains("after finish()"));
 }
 
-TEST_CASE("a waiting side stops when the peer's exit file appears, naming peer, step and reason",
+TEST_CASE("protocol: a waiting side stops when the peer's exit file appears, naming peer, step and reason",
           "[protocol][participant]") {
   TempDir dir;
   create_session(dir.path(), SessionSpec{});
@@ -153,7 +153,7 @@ TEST_CASE("a waiting side stops when the peer's exit file appears, naming peer, 
   }
 }
 
-TEST_CASE("a participant refuses a session of another case, step or restart", "[protocol][participant]") {
+TEST_CASE("protocol: a participant refuses a session of another case, step or restart", "[protocol][participant]") {
   TempDir dir;
   SessionSpec spec;
   spec.case_hash = "abc";
@@ -171,7 +171,7 @@ TEST_CASE("a participant refuses a session of another case, step or restart", "[
   CHECK(protocol_files_in(dir.path()) == std::vector<std::string>{"session"});
 }
 
-TEST_CASE("no session within the start-up timeout is a clear error", "[protocol][participant]") {
+TEST_CASE("protocol: no session within the start-up timeout is a clear error", "[protocol][participant]") {
   TempDir dir;
   ParticipantOptions o = quick();
   o.startup_timeout = 0.05;

@@ -1,0 +1,350 @@
+// Multi-process tests of the exchange protocol with rotorship-exchange-peer.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "coupling/protocol/atomic_file.hpp"
+#include "coupling/protocol/flag.hpp"
+#include "coupling/protocol/session.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+namespace rp = rotorship::protocol;
+using Catch::Matchers::Contains;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+class TempDir {
+ public:
+  TempDir() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern = std::string(base && *base ? base : "/tmp") + "/rotorship-process-XXXXXX";
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    m_path = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(m_path, ec);
+  }
+  const fs::path& path() const { return m_path; }
+
+ private:
+  fs::path m_path;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A child process with stdout and stderr sent to files.
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const fs::path& log_stem) : m_out(log_stem.string() + ".out"),
+                                                                        m_err(log_stem.string() + ".err") {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, m_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, m_err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int rc = posix_spawn(&m_pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) throw std::runtime_error("posix_spawn failed for " + args[0]);
+  }
+  ~Child() {
+    if (m_pid > 0 && !m_reaped) {
+      ::kill(m_pid, SIGKILL);
+      int status = 0;
+      ::waitpid(m_pid, &status, 0);
+    }
+  }
+  pid_t pid() const { return m_pid; }
+  void signal(int sig) const { ::kill(m_pid, sig); }
+
+  /// Exit code (128 + signal if killed); -1 if it did not exit within `timeout` s (then it is killed).
+  int wait(double timeout) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+    for (;;) {
+      int status = 0;
+      const pid_t r = ::waitpid(m_pid, &status, WNOHANG);
+      if (r == m_pid) {
+        m_reaped = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      }
+      if (Clock::now() > deadline) {
+        ::kill(m_pid, SIGKILL);
+        ::waitpid(m_pid, &status, 0);
+        m_reaped = true;
+        return -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  std::string out() const { return slurp(m_out); }
+  std::string err() const { return slurp(m_err); }
+
+ private:
+  pid_t m_pid = -1;
+  bool m_reaped = false;
+  std::string m_out;
+  std::string m_err;
+};
+
+std::vector<std::string> peer(const std::string& side, const fs::path& dir, long steps,
+                              std::vector<std::string> extra = {}) {
+  std::vector<std::string> args = {ROTORSHIP_PEER_EXE, "--side",         side, "--dir", dir.string(),
+                                   "--steps",          std::to_string(steps), "--peer-timeout", "3",
+                                   "--startup-timeout", "20",          "--seed", "11"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// Creates the session through the launcher's CLI; returns the run id it printed.
+std::string create_session_cli(const fs::path& dir, const fs::path& logs) {
+  Child c({ROTORSHIP_SESSION_EXE, "create", "--dir", dir.string(), "--step", "0.01", "--case-hash", "test"},
+          logs / "session");
+  REQUIRE(c.wait(10) == 0);
+  std::string run = c.out();
+  while (!run.empty() && run.back() == '\n') run.pop_back();
+  REQUIRE(run.size() == 16);
+  return run;
+}
+
+// Waits until `side`.flag announces a step >= `step` (at most `timeout` s).
+bool wait_for_flag_step(const fs::path& dir, const std::string& side, std::int64_t step, double timeout) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+  while (Clock::now() < deadline) {
+    if (const auto text = rp::read_file_if_exists(dir / (side + ".flag"))) {
+      try {
+        if (rp::parse_flag(*text, side + ".flag").step >= step) return true;
+      } catch (const rp::ProtocolError&) {
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return false;
+}
+
+// The step a survivor's message says it waited for: "... waits for <file> step <n>".
+std::int64_t waited_step(const std::string& message) {
+  std::smatch m;
+  if (!std::regex_search(message, m, std::regex("waits for [a-z.]+ (?:to take [a-z.]+ )?step (-?[0-9]+)"))) return -999;
+  return std::stoll(m[1].str());
+}
+
+}  // namespace
+
+TEST_CASE("10,000 steps exchanged between two processes, every value checked", "[process]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  Child cfd(peer("cfd", dir, 10000), tmp.path() / "cfd");
+  Child fs_(peer("flightsim", dir, 10000), tmp.path() / "flightsim");
+  const int fs_rc = fs_.wait(50);
+  const int cfd_rc = cfd.wait(5);
+  INFO("flightsim stderr: " << fs_.err() << "\ncfd stderr: " << cfd.err());
+  CHECK(fs_rc == 0);
+  CHECK(cfd_rc == 0);
+  CHECK_THAT(fs_.out(), Contains("10000 steps exchanged, every received value checked"));
+  CHECK_THAT(cfd.out(), Contains("10000 steps exchanged, every received value checked"));
+  CHECK_THAT(slurp(dir / "exit.cfd"), Contains("status=ok") && Contains("step=9999"));
+  for (const auto& e : fs::directory_iterator(dir)) CHECK_FALSE(e.path().filename().string().ends_with(".tmp"));
+}
+
+TEST_CASE("trim phase: the CFD starting late still gets trim.dat, then step 0; flag reset to 0", "[process]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  const std::string run = create_session_cli(dir, tmp.path());
+  Child fs_(peer("flightsim", dir, 1), tmp.path() / "flightsim");
+  // the flight sim writes trim.dat (flag 2) and must not overwrite it with loads 0
+  REQUIRE(wait_for_flag_step(dir, "flightsim", -1, 10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  CHECK(slurp(dir / "flightsim.flag") == "2 run=" + run + " step=-1\n");
+  Child cfd(peer("cfd", dir, 1), tmp.path() / "cfd");
+  const int fs_rc = fs_.wait(20);
+  const int cfd_rc = cfd.wait(5);
+  INFO("flightsim stderr: " << fs_.err() << "\ncfd stderr: " << cfd.err());
+  CHECK(fs_rc == 0);
+  CHECK(cfd_rc == 0);
+  CHECK(slurp(dir / "flightsim.flag") == "0 run=" + run + " step=0\n");
+}
+
+TEST_CASE("trim expected but not sent: the CFD stops with a clear error", "[process]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  Child cfd(peer("cfd", dir, 3), tmp.path() / "cfd");
+  Child fs_(peer("flightsim", dir, 3, {"--no-trim"}), tmp.path() / "flightsim");
+  CHECK(cfd.wait(20) == 1);
+  CHECK(fs_.wait(10) == 1);
+  CHECK_THAT(cfd.err(), Contains("flightsim.flag: check parameter is 1 (ready) at step 0, expected 2 (trim)"));
+  CHECK_THAT(fs_.err(), Contains("peer cfd") && Contains("status error"));
+}
+
+namespace {
+// kill -9 `victim` once its flag passes a random step; the survivor must stop
+// non-zero within the peer timeout (3 s), naming the peer and the step.
+void kill_at_random_step(const std::string& victim_side, int sig, const std::string& expected_reason) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  std::random_device device;
+  const std::int64_t kill_step = 20 + static_cast<std::int64_t>(device() % 400);
+  Child cfd(peer("cfd", dir, 1000000), tmp.path() / "cfd");
+  Child fs_(peer("flightsim", dir, 1000000), tmp.path() / "flightsim");
+  Child& victim = victim_side == "cfd" ? cfd : fs_;
+  Child& survivor = victim_side == "cfd" ? fs_ : cfd;
+  REQUIRE(wait_for_flag_step(dir, victim_side, kill_step, 30));
+  victim.signal(sig);
+  const auto killed_at = Clock::now();
+  const int victim_rc = victim.wait(5);
+  const int rc = survivor.wait(10);
+  const double seconds = std::chrono::duration<double>(Clock::now() - killed_at).count();
+  const std::string err = survivor.err();
+  INFO("killed " << victim_side << " with signal " << sig << " at step >= " << kill_step << "; survivor stderr: " << err);
+  CHECK(victim_rc == 128 + sig);
+  CHECK(rc == 1);
+  CHECK(seconds < 3.0);
+  CHECK_THAT(err, Contains("peer " + victim_side + " (pid " + std::to_string(victim.pid())) &&
+                      Contains(expected_reason) && Contains("last step "));
+  // the step named is the one in progress when the victim died: at least the
+  // step seen before the kill, at most one past the last one either flag shows
+  std::int64_t last_flag_step = -1;
+  for (const char* side : {"cfd", "flightsim"})
+    if (const auto text = rp::read_file_if_exists(dir / (std::string(side) + ".flag")))
+      last_flag_step = std::max(last_flag_step, rp::parse_flag(*text, side).step);
+  CHECK(waited_step(err) >= kill_step);
+  CHECK(waited_step(err) <= last_flag_step + 1);
+}
+}  // namespace
+
+TEST_CASE("kill -9 of the CFD at a random step: the flight sim stops within the peer timeout", "[process][kill]") {
+  kill_at_random_step("cfd", SIGKILL, "is gone: its process died without writing exit.cfd");
+}
+
+TEST_CASE("kill -9 of the flight sim at a random step: the CFD stops within the peer timeout", "[process][kill]") {
+  kill_at_random_step("flightsim", SIGKILL, "is gone: its process died without writing exit.flightsim");
+}
+
+TEST_CASE("SIGTERM of the CFD: exit.cfd says so and the flight sim reports it", "[process][kill]") {
+  kill_at_random_step("cfd", SIGTERM, "stopped with status signal");
+}
+
+TEST_CASE("a hung (SIGSTOPped) peer is detected by peer_timeout on the waiter's own clock", "[process][kill]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  Child cfd(peer("cfd", dir, 1000000), tmp.path() / "cfd");
+  Child fs_(peer("flightsim", dir, 1000000), tmp.path() / "flightsim");
+  REQUIRE(wait_for_flag_step(dir, "cfd", 50, 30));
+  cfd.signal(SIGSTOP);
+  const auto stopped_at = Clock::now();
+  const int rc = fs_.wait(10);
+  const double seconds = std::chrono::duration<double>(Clock::now() - stopped_at).count();
+  cfd.signal(SIGKILL);
+  INFO("flightsim stderr: " << fs_.err());
+  CHECK(rc == 1);
+  CHECK(seconds > 2.5);  // not before the timeout (3 s, less up to one heartbeat period already elapsed)
+  CHECK(seconds < 4.5);
+  CHECK_THAT(fs_.err(), Contains("peer cfd") && Contains("did not refresh alive.cfd") && Contains("peer_timeout 3.0 s"));
+}
+
+TEST_CASE("a directory holding another run's files is refused", "[process][leftover]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  const std::string old_run = create_session_cli(dir, tmp.path());
+  {
+    Child cfd(peer("cfd", dir, 5), tmp.path() / "cfd0");
+    Child fs_(peer("flightsim", dir, 5), tmp.path() / "fs0");
+    REQUIRE(fs_.wait(20) == 0);
+    REQUIRE(cfd.wait(5) == 0);
+  }
+  // the launcher refuses to start a new run there
+  Child again({ROTORSHIP_SESSION_EXE, "create", "--dir", dir.string(), "--step", "0.01", "--case-hash", "test"},
+              tmp.path() / "session2");
+  CHECK(again.wait(10) == 1);
+  CHECK_THAT(again.err(), Contains("holds the files of an earlier run of run " + old_run) && Contains("fresh directory"));
+  // someone replaced the session by hand: both programs refuse the old files
+  rp::SessionInfo forged = rp::read_session(dir);
+  forged.run = rp::new_run_id();
+  rp::write_file_atomic(dir, "session", rp::format_session(forged));
+  Child cfd(peer("cfd", dir, 5), tmp.path() / "cfd1");
+  CHECK(cfd.wait(10) == 1);
+  CHECK_THAT(cfd.err(), Contains("belongs to run " + old_run + " but session is run " + forged.run) &&
+                            Contains("fresh exchange directory"));
+}
+
+TEST_CASE("a second process of the same side is refused", "[process][leftover]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  Child cfd(peer("cfd", dir, 1000000), tmp.path() / "cfd");
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  while (!fs::exists(dir / "hello.cfd") && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  Child cfd2(peer("cfd", dir, 3), tmp.path() / "cfd2");
+  CHECK(cfd2.wait(10) == 1);
+  CHECK_THAT(cfd2.err(), Contains("hello.cfd: another cfd (pid " + std::to_string(cfd.pid())) && Contains("already joined"));
+  cfd.signal(SIGTERM);
+  CHECK(cfd.wait(5) == 128 + SIGTERM);
+}
+
+namespace {
+void fault(const std::string& faulty_side, const std::string& kind, const std::string& expected) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  const std::string victim_side = faulty_side == "cfd" ? "flightsim" : "cfd";
+  Child faulty(peer(faulty_side, dir, 100, {"--fault", kind, "--fault-step", "17"}), tmp.path() / faulty_side);
+  Child victim(peer(victim_side, dir, 100), tmp.path() / victim_side);
+  const int victim_rc = victim.wait(20);
+  const int faulty_rc = faulty.wait(15);
+  INFO(victim_side << " stderr: " << victim.err() << "\n" << faulty_side << " stderr: " << faulty.err());
+  CHECK(victim_rc == 1);
+  CHECK(faulty_rc == 3);  // the injector saw the victim stop
+  CHECK_THAT(victim.err(), Contains(expected));
+}
+}  // namespace
+
+TEST_CASE("a truncated loads.dat is detected, naming the file and the step", "[process][corrupt]") {
+  fault("flightsim", "truncate", "loads.dat (step 17): truncated");
+}
+
+TEST_CASE("a truncated velocities.dat is detected, naming the file and the step", "[process][corrupt]") {
+  fault("cfd", "truncate", "velocities.dat (step 17): truncated");
+}
+
+TEST_CASE("a loads.dat with a wrong CRC is detected, naming the file and the step", "[process][corrupt]") {
+  fault("flightsim", "crc", "loads.dat (step 17): CRC-32 mismatch");
+}
+
+TEST_CASE("a velocities.dat with a wrong CRC is detected, naming the file and the step", "[process][corrupt]") {
+  fault("cfd", "crc", "velocities.dat (step 17): CRC-32 mismatch");
+}
+
+TEST_CASE("garbage in a flag file is a clear error", "[process][corrupt]") {
+  fault("flightsim", "garbage-flag",
+        "flightsim.flag: cannot parse flag 'ready, I think? step seventeen': first token is not 0, 1 or 2");
+  fault("cfd", "garbage-flag", "cfd.flag: cannot parse flag 'ready, I think? step seventeen'");
+}
