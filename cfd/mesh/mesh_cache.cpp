@@ -87,8 +87,9 @@ TetMesh cached_mesh(const MeshGenSpec& spec, const std::filesystem::path& cache_
   MeshGenReport report;
   TetMesh m = generate_mesh(spec, &report);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  log()->info("mesh: {} cells in {:.2f} s (3-D {:.2f} s, size scale {:.4f}, {} pass{})", m.tets.size(), seconds,
-              report.seconds_3d, report.size_scale, report.passes, report.passes == 1 ? "" : "es");
+  log()->info("mesh: {} cells in {:.2f} s (3-D {:.2f} s, size scale {:.4f}, {} pass{}, {} rejected, {} duplicate nodes merged)",
+              m.tets.size(), seconds, report.seconds_3d, report.size_scale, report.passes, report.passes == 1 ? "" : "es",
+              report.rejected_passes, report.merged_nodes);
   write_gmsh(m, file, MshEncoding::binary);
   src.generated = true;
   if (source) *source = src;

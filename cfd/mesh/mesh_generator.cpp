@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "merge_nodes.hpp"
+#include "mesh_check.hpp"
 #include "tet_geometry.hpp"
 
 namespace rotorship::cfd::mesh {
@@ -76,7 +78,9 @@ std::vector<double> axis_points(std::vector<double> breaks, double lo, double hi
 struct Pass {
   TetMesh mesh;
   double seconds_3d = 0.0;
+  std::size_t merged_nodes = 0;
 };
+
 
 Pass mesh_once(const MeshGenSpec& s, double scale) {
   GmshSession session(std::max(1, s.threads));
@@ -210,6 +214,7 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
     gmsh_failed(stage, "unknown error");
   }
   if (pass.mesh.tets.empty()) gmsh_failed("meshing", "no tetrahedra were produced");
+  pass.merged_nodes = merge_duplicate_nodes(pass.mesh);
   return pass;
 }
 
@@ -291,12 +296,36 @@ TetMesh generate_mesh(const MeshGenSpec& spec, MeshGenReport* report) {
   validate(spec);
   MeshGenReport r;
   if (spec.target_cells > 0) r.size_scale = std::cbrt(estimate_cells(spec) / static_cast<double>(spec.target_cells));
-  Pass pass = mesh_once(spec, r.size_scale);
+  std::vector<std::string> groups{"ground"};
+  for (const auto& b : spec.boxes) groups.push_back(b.group);
+  for (const char* n : {"south", "north", "west", "east", "top"}) groups.push_back(n);
+
+  // A pass whose mesh fails check_mesh (see merge_duplicate_nodes) is meshed
+  // again, the last time on one thread.
+  constexpr int max_attempts = 3;
+  auto checked_pass = [&](double scale) {
+    MeshGenSpec s = spec;
+    for (int attempt = 1;; ++attempt) {
+      if (attempt == max_attempts) s.threads = 1;
+      Pass p = mesh_once(s, scale);
+      r.merged_nodes += p.merged_nodes;
+      std::vector<std::string> present;
+      for (const auto& g : groups)
+        if (std::find(p.mesh.group_names.begin(), p.mesh.group_names.end(), g) != p.mesh.group_names.end())
+          present.push_back(g);
+      const MeshCheck check = check_mesh(p.mesh, present);
+      if (check.ok()) return p;
+      r.rejected_passes += 1;
+      if (attempt == max_attempts)
+        throw std::runtime_error(check.report("generate_mesh: Gmsh's mesh (after " + std::to_string(attempt) + " attempts)"));
+    }
+  };
+  Pass pass = checked_pass(r.size_scale);
   if (spec.target_cells > 0) {
     const double ratio = static_cast<double>(pass.mesh.tets.size()) / static_cast<double>(spec.target_cells);
     if (ratio > 1.2 || ratio < 1.0 / 1.2) {
       r.size_scale *= std::cbrt(ratio);
-      pass = mesh_once(spec, r.size_scale);
+      pass = checked_pass(r.size_scale);
       r.passes = 2;
     }
   }

@@ -14,6 +14,7 @@
 // Gmsh has one global state: generate_mesh initialises and finalises it, so it
 // must not be called while other code holds Gmsh open, nor from two threads.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -81,14 +82,19 @@ double tet_volume_factor(Algorithm3D algorithm);
 /// What generation did: the size scale used and how many meshing passes.
 struct MeshGenReport {
   double size_scale = 1.0;
-  int passes = 1;
-  double seconds_3d = 0.0;  ///< wall time of the last 3-D meshing pass
+  int passes = 1;                 ///< sizing passes (2 when target_cells needed a correction)
+  int rejected_passes = 0;        ///< meshes that failed check_mesh and were redone
+  std::size_t merged_nodes = 0;   ///< duplicate nodes merged (HXT on several threads)
+  double seconds_3d = 0.0;        ///< wall time of the last 3-D meshing pass
 };
 
 /// Generates the mesh. With target_cells, the sizes are first scaled by
 /// (estimate/target)^(1/3); if the mesh then misses the target by more than
 /// 20 %, the scale is corrected by (cells/target)^(1/3) and it is meshed once
-/// more. Throws std::runtime_error with Gmsh's message on failure.
+/// more. Every mesh returned has passed check_mesh with all its groups (nodes
+/// at identical positions are merged first; a mesh still failing is redone,
+/// at most 3 times, the last on one thread). Throws std::runtime_error with
+/// Gmsh's message, or the check's report, on failure.
 TetMesh generate_mesh(const MeshGenSpec& spec, MeshGenReport* report = nullptr);
 
 }  // namespace rotorship::cfd::mesh

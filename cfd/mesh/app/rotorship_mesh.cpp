@@ -1,4 +1,5 @@
 // rotorship-mesh CASE.yaml [--out FILE] [--cache DIR] [--threads N] [--ascii]
+//                [--target-cells N] [--algorithm hxt|delaunay] [--no-cache]
 // Generates (or reads, or takes from the cache) a case's CFD mesh, checks it
 // and prints its statistics: cells, nodes, faces and area per boundary group,
 // cell size range, worst quality.
@@ -57,12 +58,17 @@ int main(int argc, char** argv) {
   CLI::App app{"Generate, cache and check the CFD mesh of a rotorship case"};
   std::string case_file, out, cache_dir = "mesh-cache";
   int threads = 1;
-  bool ascii = false;
+  bool ascii = false, no_cache = false;
+  std::int64_t target_cells = 0;
+  std::string algorithm;
   app.add_option("case", case_file, "case file (YAML)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out, "also write the mesh to this file (MSH 4.1)");
   app.add_option("--cache", cache_dir, "directory of cached generated meshes")->capture_default_str();
   app.add_option("--threads", threads, "Gmsh threads (HXT)")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--ascii", ascii, "write --out as ASCII instead of binary");
+  app.add_option("--target-cells", target_cells, "override cfd.mesh.target_cells")->check(CLI::PositiveNumber);
+  app.add_option("--algorithm", algorithm, "override cfd.mesh.algorithm")->check(CLI::IsMember({"hxt", "delaunay"}));
+  app.add_flag("--no-cache", no_cache, "generate even if the cache holds the mesh, and do not store it");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -70,7 +76,26 @@ int main(int argc, char** argv) {
     const casefile::CaseFile c = casefile::CaseFile::load(case_file, schema);
     const auto t0 = std::chrono::steady_clock::now();
     mesh::MeshSource source;
-    const mesh::TetMesh m = mesh::load_case_mesh(c, cache_dir, &source, threads);
+    mesh::TetMesh m;
+    if (mesh::case_reads_mesh_file(c) || (target_cells == 0 && algorithm.empty() && !no_cache)) {
+      m = mesh::load_case_mesh(c, cache_dir, &source, threads);
+    } else {
+      mesh::MeshGenSpec spec = mesh::mesh_spec_from_case(c);
+      spec.threads = threads;
+      if (target_cells > 0) spec.target_cells = target_cells;
+      if (!algorithm.empty()) spec.algorithm = algorithm == "delaunay" ? mesh::Algorithm3D::delaunay : mesh::Algorithm3D::hxt;
+      if (no_cache) {
+        mesh::MeshGenReport report;
+        m = mesh::generate_mesh(spec, &report);
+        source.generated = true;
+        source.file = "(not cached)";
+        std::printf("generation: 3-D meshing %.2f s, size scale %.4f, %d pass%s, %d rejected, %zu duplicate nodes merged\n",
+                    report.seconds_3d, report.size_scale, report.passes, report.passes == 1 ? "" : "es",
+                    report.rejected_passes, report.merged_nodes);
+      } else {
+        m = mesh::cached_mesh(spec, cache_dir, &source);
+      }
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("mesh: %s (%s, %.2f s)\n", source.file.string().c_str(),
                 source.cache_hit ? "cache hit" : source.generated ? "generated" : "read", seconds);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "cfd/mesh/box_mesh.hpp"
+#include "cfd/mesh/merge_nodes.hpp"
 #include "cfd/mesh/mesh_check.hpp"
 #include "cfd/mesh/tet_geometry.hpp"
 
@@ -117,4 +118,27 @@ TEST_CASE("check_mesh rejects node indices out of range before anything else", "
   CHECK(c.bad_indices == 1);
   CHECK(c.problems.size() == 1);
   CHECK_THAT(report(c), Catch::Contains("cell 2 uses node " + std::to_string(m.nodes.size())));
+}
+
+TEST_CASE("merge_duplicate_nodes heals a crack of duplicated nodes that check_mesh reports", "[cfd_mesh][mesh_check]") {
+  const rm::TetMesh ref = box();
+  rm::TetMesh m = ref;
+  // node 21 = (1/3, 1/3, 1/3) region, an interior node: give the cells with an
+  // odd index a copy of it, as HXT's duplicate nodes do
+  const std::int64_t node = 21;
+  REQUIRE(m.nodes[node][0] > 0.0);
+  m.nodes.push_back(m.nodes[node]);
+  const auto copy = static_cast<std::int64_t>(m.nodes.size() - 1);
+  std::size_t changed = 0;
+  for (std::size_t c = 1; c < m.tets.size(); c += 2)
+    for (auto& v : m.tets[c])
+      if (v == node) v = copy, ++changed;
+  REQUIRE(changed > 0);
+  const rm::MeshCheck cracked = rm::check_mesh(m, m.group_names);
+  CHECK(cracked.unassigned_surface_faces > 0);
+  CHECK(rm::merge_duplicate_nodes(m) == 1);
+  CHECK(m.nodes == ref.nodes);
+  CHECK(m.tets == ref.tets);
+  CHECK(rm::check_mesh(m, m.group_names).ok());
+  CHECK(rm::merge_duplicate_nodes(m) == 0);
 }
