@@ -1,0 +1,98 @@
+// Physics checks of the assembled model: gusts, symmetry, momentum theory.
+#include <catch2/catch.hpp>
+
+#include "coupling/units/units.hpp"
+#include "flightsim/airframe/fuselage.hpp"
+#include "flightsim/airframe/tail_surface.hpp"
+#include "flightsim/inflow/pitt_peters.hpp"
+#include "flightsim/trim/trim.hpp"
+
+using namespace rotorship::flightsim;
+namespace un = rotorship::units;
+
+namespace {
+struct Hover {
+  Uh60aData data = load_uh60a_data(default_uh60a_directory());
+  AircraftConfig cfg = [] {
+    AircraftConfig c;
+    c.gross_mass = 16000 * un::lb;
+    return c;
+  }();
+  Uh60aModel model{data, cfg, {}};
+  TrimResult trim = Trimmer(model, nullptr).trim({Vec3(0, 0, -500 * un::ft), Vec3::Zero(), 0.0});
+};
+const Hover& hover() {
+  static const Hover h;
+  return h;
+}
+}  // namespace
+
+TEST_CASE("An upward gust at the blades raises the rotor thrust", "[flightsim][gust]") {
+  const Hover& h = hover();
+  const Trimmer still(h.model, nullptr);
+  const FunctionField up([](const Vec3&, double) { return Vec3(0, 0, -3.0); }, "3 m/s upward");
+  const Trimmer gust(h.model, &up);
+  const double t0 = still.passage(h.trim.state, h.trim.controls).thrust;
+  const double t1 = gust.passage(h.trim.state, h.trim.controls).thrust;
+  // blade-element estimate: dT/T ~ 3/2 * (dw/(Omega R)) / theta_eff-ish; at least 10 % for 3 m/s
+  CHECK(t1 > 1.10 * t0);
+  const FunctionField down([](const Vec3&, double) { return Vec3(0, 0, 3.0); }, "3 m/s downward");
+  CHECK(Trimmer(h.model, &down).passage(h.trim.state, h.trim.controls).thrust < 0.90 * t0);
+}
+
+TEST_CASE("A side gust from the right yaws the nose right, into the wind", "[flightsim][gust]") {
+  const Hover& h = hover();
+  // heading North; air moving West (from the East = from the right)
+  const FunctionField side([](const Vec3&, double) { return Vec3(0, -5.0, 0); }, "5 m/s from the right");
+  const auto base = Trimmer(h.model, nullptr).passage(h.trim.state, h.trim.controls);
+  const auto g = Trimmer(h.model, &side).passage(h.trim.state, h.trim.controls);
+  CHECK(std::abs(base.mean_acceleration[5]) < 1e-9);
+  CHECK(g.mean_acceleration[5] > 0.05);  // r' in rad/s^2, nose right
+  // and it pushes the aircraft downwind (to the left, -y body)
+  CHECK(g.mean_acceleration[1] < 0.0);
+}
+
+TEST_CASE("Fuselage and stabilator loads mirror with mirrored flow", "[flightsim][symmetry]") {
+  const Hover& h = hover();
+  // the source's sideslip tables are mirror-symmetric for |psi| <= 5 deg only
+  // (FUSELB(-10) = 3, FUSELB(10) = 5 ft^2): test inside that band, beta = 3.8 deg
+  const Vec3 v(30.0, 2.0, 2.0), vm(30.0, -2.0, 2.0);
+  const AeroLoads a = fuselage_loads(h.data.fuselage, v, 1.225), b = fuselage_loads(h.data.fuselage, vm, 1.225);
+  const double fs = a.force.norm(), ms = a.moment.norm();
+  CHECK(b.force.x() == Approx(a.force.x()).margin(1e-12 * fs));
+  CHECK(b.force.y() == Approx(-a.force.y()).margin(1e-12 * fs));
+  CHECK(b.force.z() == Approx(a.force.z()).margin(1e-12 * fs));
+  CHECK(b.moment.x() == Approx(-a.moment.x()).margin(1e-12 * ms));
+  CHECK(b.moment.y() == Approx(a.moment.y()).margin(1e-12 * ms));
+  CHECK(b.moment.z() == Approx(-a.moment.z()).margin(1e-12 * ms));
+  const AeroLoads s1 = tail_surface_loads(h.data.horizontal_tail, SurfaceKind::horizontal, v, 0.05, 1.225);
+  const AeroLoads s2 = tail_surface_loads(h.data.horizontal_tail, SurfaceKind::horizontal, vm, 0.05, 1.225);
+  CHECK((s1.force - s2.force).norm() < 1e-12 * s1.force.norm());
+}
+
+TEST_CASE("Pitt-Peters mirrors the lateral harmonic under a mirrored in-plane flow", "[flightsim][symmetry][inflow]") {
+  PittPetersInputs a;
+  a.lambda = {0.03, 0.004, 0.01};
+  a.mu_x = 0.1;
+  a.mu_y = 0.05;
+  a.mu_z = -0.01;
+  a.ct = 0.006;
+  a.c1s = 0.0004;
+  a.c1c = 0.0003;
+  PittPetersInputs b = a;
+  b.mu_y = -a.mu_y;
+  b.lambda[1] = -a.lambda[1];
+  b.c1s = -a.c1s;
+  const auto ra = pitt_peters_rates(a), rb = pitt_peters_rates(b);
+  CHECK(rb[0] == Approx(ra[0]).epsilon(1e-12));
+  CHECK(rb[1] == Approx(-ra[1]).epsilon(1e-12));
+  CHECK(rb[2] == Approx(ra[2]).epsilon(1e-12));
+}
+
+TEST_CASE("Hover inflow agrees with momentum theory", "[flightsim][inflow]") {
+  const Hover& h = hover();
+  // v_i = sqrt(T / (2 rho A)); Pitt-Peters' steady lambda0 = C_T / (2 lambda0) in axial flow
+  const double lambda_mt = std::sqrt(h.trim.ct / 2.0);
+  CHECK(h.trim.lambda0 == Approx(lambda_mt).epsilon(0.01));
+  CHECK(momentum_inflow(0.0064, 0.0, 0.0) == Approx(std::sqrt(0.0032)).epsilon(1e-12));
+}

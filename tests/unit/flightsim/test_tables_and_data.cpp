@@ -1,0 +1,88 @@
+// Tables, aircraft data and control rigging: exact values and clear errors.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "coupling/units/units.hpp"
+#include "flightsim/data/uh60a_data.hpp"
+#include "flightsim/rotor/control_mixing.hpp"
+
+using namespace rotorship::flightsim;
+namespace un = rotorship::units;
+
+TEST_CASE("Table1D interpolates linearly and holds its end values", "[flightsim][table]") {
+  const Table1D t({0.0, 1.0, 3.0}, {1.0, 3.0, -1.0}, "t");
+  CHECK(t(0.5) == Approx(2.0).epsilon(1e-15));
+  CHECK(t(2.0) == Approx(1.0).epsilon(1e-15));
+  CHECK(t(-5.0) == 1.0);
+  CHECK(t(9.0) == -1.0);
+  const Table2D b({0.0, 1.0}, {0.0, 2.0}, {0.0, 2.0, 1.0, 3.0}, "b");  // z = x + y
+  CHECK(b(0.25, 1.0) == Approx(1.25).epsilon(1e-15));
+  CHECK(b(5.0, 5.0) == Approx(3.0).epsilon(1e-15));
+}
+
+TEST_CASE("Bad tables are rejected with the table's name", "[flightsim][table][errors]") {
+  CHECK_THROWS_WITH(Table1D({0.0, 0.0, 1.0}, {1, 2, 3}, "FUSEDA"), Catch::Contains("FUSEDA") && Catch::Contains("increasing"));
+  CHECK_THROWS_WITH(Table1D({0.0, 1.0}, {1, 2, 3}, "X"), Catch::Contains("2 grid points but 3 values"));
+}
+
+TEST_CASE("UH-60A data load in SI with the source's values", "[flightsim][data]") {
+  const Uh60aData d = load_uh60a_data(default_uh60a_directory());
+  CHECK(d.rotor.radius == Approx(26.83 * un::ft));
+  CHECK(d.rotor.omega == Approx(27.0));
+  REQUIRE(d.rotor.segment_radius.size() == 10);
+  // equal-annulus segments (parameters.yaml blade_segments): control points at
+  // r_k^2 = x0^2 + (k - 1/2) A, so r_k^2 steps by A = (1 - x0^2)/10; widths sum to 1 - x0
+  const double R = d.rotor.radius, e = d.rotor.hinge_offset;
+  const double x0 = 0.1304509877, A = (1 - x0 * x0) / 10;
+  double width = 0;
+  for (std::size_t j = 0; j < 10; ++j) {
+    const double rc = (d.rotor.segment_radius[j] + e) / R;
+    CHECK(rc * rc == Approx(x0 * x0 + (j + 0.5) * A).epsilon(2e-5));
+    width += d.rotor.segment_width[j] / R;
+  }
+  CHECK(width == Approx(1 - x0).epsilon(1e-5));
+  CHECK(d.mass.iyy == Approx(38512.0 * un::slug * un::ft * un::ft));
+}
+
+TEST_CASE("Control rigging reproduces the data set's derived pitch at all-zero and 50 % sticks", "[flightsim][mixing]") {
+  const Uh60aData d = load_uh60a_data(default_uh60a_directory());
+  const PitchCommand z = mix_controls(d.mixing, {0, 0, 0, 0});
+  CHECK(z.theta1c / un::deg == Approx(7.9738).margin(1e-4));
+  CHECK(z.theta1s / un::deg == Approx(-9.728).margin(1e-4));
+  CHECK(z.theta0 / un::deg == Approx(10.1111).margin(1e-4));
+  CHECK(z.tail_rotor / un::deg == Approx(21.98).margin(1e-4));
+  const PitchCommand h = mix_controls(d.mixing, {5.0, 5.0, 5.0, 2.69});
+  CHECK(h.theta1c / un::deg == Approx(1.2742).margin(2e-3));
+  CHECK(h.theta1s / un::deg == Approx(-2.1306).margin(2e-3));
+  CHECK(h.theta0 / un::deg == Approx(17.9291).margin(2e-3));
+  CHECK(h.tail_rotor / un::deg == Approx(14.9846).margin(2e-3));
+}
+
+TEST_CASE("Bad aircraft data give errors naming file and key", "[flightsim][data][errors]") {
+  const auto src = default_uh60a_directory();
+  const auto dir = std::filesystem::temp_directory_path() / "rotorship_flightsim_bad_data";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(src / "tables", dir / "tables", std::filesystem::copy_options::recursive);
+  std::ifstream in(src / "parameters.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  SECTION("unknown unit") {
+    const std::string from = "radius: {name: R, value: 26.83, unit: ft}";
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), "radius: {name: R, value: 26.83, unit: furlong}");
+    std::ofstream(dir / "parameters.yaml") << text;
+    CHECK_THROWS_WITH(load_uh60a_data(dir), Catch::Contains("main_rotor.radius") && Catch::Contains("furlong"));
+  }
+  SECTION("missing key") {
+    const std::string from = "  rotor_speed: {name: OMEGA";
+    text.replace(text.find(from), from.size(), "  rotor_sped: {name: OMEGA");
+    std::ofstream(dir / "parameters.yaml") << text;
+    CHECK_THROWS_WITH(load_uh60a_data(dir), Catch::Contains("main_rotor.rotor_speed") && Catch::Contains("missing"));
+  }
+  SECTION("missing directory") {
+    CHECK_THROWS_WITH(load_uh60a_data(dir / "nowhere"), Catch::Contains("parameters.yaml"));
+  }
+  std::filesystem::remove_all(dir);
+}
