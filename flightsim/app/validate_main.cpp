@@ -1,0 +1,99 @@
+// rotorship-validate-flightsim OUT_DIR: hover trim against GENHEL and the
+// paper, hover inflow against momentum theory, the 0-140 kt trim sweep
+// (CSV for the plot), the hover eigenvalues. The last line is machine-readable.
+// Called by tools/validate-flightsim.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "coupling/units/units.hpp"
+#include "flightsim/trim/trim.hpp"
+
+namespace fs = rotorship::flightsim;
+namespace un = rotorship::units;
+
+int main(int argc, char** argv) {
+  const std::filesystem::path out = argc > 1 ? argv[1] : "out/validate-flightsim";
+  std::filesystem::create_directories(out);
+  try {
+    fs::AircraftConfig cfg;
+    cfg.gross_mass = 16000 * un::lb;  // J-GenHel's weight; Hilbert's table 4 is for 16,400 lb
+    const fs::Uh60aModel model(fs::load_uh60a_data(fs::default_uh60a_directory()), cfg, {});
+    const fs::Trimmer trimmer(model, nullptr);
+    const fs::Vec3 oge(0, 0, -500 * un::ft);  // out of ground effect (no ground model is on anyway)
+    const fs::TrimResult h = trimmer.trim({oge, fs::Vec3::Zero(), 0.0});
+
+    // GENHEL hover trim, Hilbert NASA TM-85890 table 4 (1 kt, 16,400 lb), second-hand in
+    // flightsim/data/uh60a/README.md; cyclic and pedal are given from neutral: neutral assumed
+    // at mid-travel (5 in cyclic, 2.69 in pedal), the collective is absolute.
+    const double g_lon = 5.0 + 0.127, g_lat = 5.0 + 0.232, g_col = 5.719, g_ped = 2.69 - 1.279;
+    const double g_pitch = 5.05, g_roll = -2.34;
+    std::printf("Hover trim, OGE, sea level, 16,000 lb (rotorship) vs GENHEL (Hilbert TM-85890 table 4, 16,400 lb)\n");
+    std::printf("  %-22s %10s %10s %10s   %s\n", "quantity", "rotorship", "GENHEL", "diff", "paper figs 9-10, 14-15 (16 kt wind)");
+    auto row = [](const char* n, double a, double b, const char* paper) {
+      std::printf("  %-22s %10.3f %10.3f %+10.3f   %s\n", n, a, b, a - b, paper);
+    };
+    row("lateral cyclic, in", h.controls.lateral_in, g_lat, "4.0-4.6");
+    row("longitudinal cyc., in", h.controls.longitudinal_in, g_lon, "4.4-5.2");
+    row("collective, in", h.controls.collective_in, g_col, "5-6");
+    row("pedals, in", h.controls.pedal_in, g_ped, "about 2");
+    row("pitch, deg", h.pitch * un::per_deg, g_pitch, "2-8 (fig. 8)");
+    row("roll, deg", h.roll * un::per_deg, g_roll, "-4-2 (fig. 8)");
+    std::printf("  (GENHEL cyclic/pedal from neutral +0.127/+0.232/-1.279 in; neutral taken at mid-travel)\n");
+    std::printf("  trim residuals: max mean acceleration %.2e, max periodicity %.2e, %d Newton iterations\n",
+                h.max_acceleration_residual, h.max_periodicity_residual, h.iterations);
+
+    const double R = model.data().rotor.radius, tip = model.data().rotor.omega * R;
+    const double area = M_PI * R * R;
+    const double vi_mt = std::sqrt(h.thrust / (2 * cfg.density * area));
+    std::printf("\nHover inflow vs momentum theory v_i = sqrt(T/(2 rho A))\n");
+    std::printf("  thrust %.0f lbf, C_T %.5f; Pitt-Peters lambda0 %.5f (%.2f ft/s), momentum %.5f (%.2f ft/s), diff %.2f %%\n",
+                h.thrust / un::lbf, h.ct, h.lambda0, h.lambda0 * tip * un::per_ft, vi_mt / tip, vi_mt * un::per_ft,
+                100 * (h.lambda0 * tip / vi_mt - 1));
+    std::printf("  main-rotor torque %.0f ft*lbf (%.0f hp), tail-rotor thrust %.0f lbf\n", h.torque / (un::ft * un::lbf),
+                h.torque * model.data().rotor.omega / un::hp, h.tail_thrust / un::lbf);
+
+    const auto lin = trimmer.linearise(h);
+    std::ofstream(out / "hover_linear_model.txt") << fs::Trimmer::format_linear(lin);
+    std::printf("\nHover eigenvalues (quasi-static rotor; A, B in %s):\n", (out / "hover_linear_model.txt").c_str());
+    for (int i = 0; i < lin.eigenvalues.size(); ++i) {
+      const auto ev = lin.eigenvalues[i];
+      if (ev.imag() < 0) continue;
+      if (ev.imag() > 0)
+        std::printf("  %+.4f +/- %.4fi 1/s (period %.1f s)\n", ev.real(), ev.imag(), 2 * M_PI / ev.imag());
+      else
+        std::printf("  %+.4f 1/s\n", ev.real());
+    }
+
+    std::printf("\nTrim sweep, level flight, heading North (sweep.csv, sweep.png)\n");
+    std::printf("  %5s %7s %7s %7s %7s %7s %7s %8s %7s\n", "kt", "lat", "lon", "col", "ped", "pitch", "roll", "hp", "iter");
+    std::ofstream csv(out / "sweep.csv");
+    csv << "speed_kt,lateral_cyclic_in,longitudinal_cyclic_in,collective_in,pedals_in,pitch_deg,roll_deg,power_hp,"
+           "lambda0,stabilator_deg\n";
+    fs::TrimResult prev = h;
+    for (int kt = 0; kt <= 140; kt += 10) {
+      const fs::TrimResult r = trimmer.trim({oge, fs::Vec3(kt * un::kt, 0, 0), 0.0}, &prev);
+      prev = r;
+      const double hp = r.torque * model.data().rotor.omega / un::hp;
+      std::printf("  %5d %7.3f %7.3f %7.3f %7.3f %7.2f %7.2f %8.0f %7d\n", kt, r.controls.lateral_in,
+                  r.controls.longitudinal_in, r.controls.collective_in, r.controls.pedal_in, r.pitch * un::per_deg,
+                  r.roll * un::per_deg, hp, r.iterations);
+      char line[256];
+      std::snprintf(line, sizeof line, "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.1f,%.6f,%.3f\n", kt, r.controls.lateral_in,
+                    r.controls.longitudinal_in, r.controls.collective_in, r.controls.pedal_in, r.pitch * un::per_deg,
+                    r.roll * un::per_deg, hp, r.lambda0, r.stabilator * un::per_deg);
+      csv << line;
+    }
+    csv.close();
+    std::printf("\nhover_lat_cyclic_in=%.3f hover_lon_cyclic_in=%.3f hover_collective_in=%.3f hover_pedals_in=%.3f "
+                "hover_pitch_deg=%.3f hover_roll_deg=%.3f\n",
+                h.controls.lateral_in, h.controls.longitudinal_in, h.controls.collective_in, h.controls.pedal_in,
+                h.pitch * un::per_deg, h.roll * un::per_deg);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorship-validate-flightsim: error: %s\n", e.what());
+    return 1;
+  }
+}
