@@ -52,6 +52,7 @@ casefile::CaseProblem problem_at(const casefile::CaseFile::Item& item, const std
     }
   }
   p.key = where.substr(where.rfind(": ") == std::string::npos ? 0 : where.rfind(": ") + 2);
+  if (!p.key.empty() && p.key.back() == '.') p.key.pop_back();
   p.value = std::move(value);
   p.message = std::move(message);
   return p;
@@ -115,7 +116,10 @@ MeshGenSpec mesh_spec_from_case(const casefile::CaseFile& c) {
       try {
         validate(one);
       } catch (const std::invalid_argument& e) {
-        problems.push_back(problem_at(boxes[i], "", "", e.what()));
+        // "mesh generation: box 0 ('hangar'): must lie ..." -> "must lie ..."
+        const std::string what = e.what();
+        const auto cut = what.find("): ");
+        problems.push_back(problem_at(boxes[i], "", "", cut == std::string::npos ? what : what.substr(cut + 3)));
       }
     }
   }

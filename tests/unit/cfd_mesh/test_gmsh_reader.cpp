@@ -50,6 +50,13 @@ std::size_t write_gmsh_box_files(const TempDir& dir) {
     gmsh::option::setNumber("Mesh.Binary", binary);
     gmsh::write((dir / name).string());
   }
+  // with the nodes' parametric coordinates (extra values per node on curves and surfaces)
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::option::setNumber("Mesh.SaveParametric", 1);
+  for (int binary : {0, 1}) {
+    gmsh::option::setNumber("Mesh.Binary", binary);
+    gmsh::write((dir / (binary ? "v41_param_binary.msh" : "v41_param_ascii.msh")).string());
+  }
   gmsh::finalize();
   return tags.size();
 }
@@ -141,7 +148,8 @@ TEST_CASE("read_gmsh reads Gmsh's MSH 4.1 and 2.2, ASCII and binary, alike", "[c
   const std::size_t gmsh_tets = write_gmsh_box_files(dir);
   REQUIRE(gmsh_tets > 500);
   const rm::TetMesh ref = rm::read_gmsh(dir / "v41_ascii.msh");
-  for (const char* name : {"v41_ascii.msh", "v41_binary.msh", "v22_ascii.msh", "v22_binary.msh"}) {
+  for (const char* name : {"v41_ascii.msh", "v41_binary.msh", "v22_ascii.msh", "v22_binary.msh", "v41_param_ascii.msh",
+                           "v41_param_binary.msh"}) {
     INFO(name);
     const rm::TetMesh m = rm::read_gmsh(dir / name);
     CHECK(m.tets.size() == gmsh_tets);

@@ -103,6 +103,21 @@ TEST_CASE("generate_mesh: cells in a refinement box are finer by the size ratio 
   CHECK(ratio < 64.0 * 2.0);
 }
 
+TEST_CASE("target_size blends each refinement box linearly to the far-field size", "[cfd_mesh][generator]") {
+  rm::MeshGenSpec s;
+  s.cell_size = 8;
+  s.size_gradient = 0.25;
+  s.refinements.push_back({{0, 0, -10}, {5, 5, 5}, 2.0});  // blend layer (8 - 2) / 0.25 = 24 m
+  s.refinements.push_back({{100, 0, -10}, {5, 5, 5}, 4.0});
+  CHECK(rm::target_size(s, {0, 0, -10}) == 2.0);
+  CHECK(rm::target_size(s, {5, -5, -5}) == 2.0);                          // box corner
+  CHECK(rm::target_size(s, {5 + 12, 0, -10}) == Approx(2.0 + 0.25 * 12));  // half-way through the layer
+  CHECK(rm::target_size(s, {5 + 3, 5 + 4, -10}) == Approx(2.0 + 0.25 * 5));  // Euclidean distance 5 off an edge
+  CHECK(rm::target_size(s, {5 + 24.5, 0, -10}) == 8.0);                    // beyond the layer
+  CHECK(rm::target_size(s, {95 - 8, 0, -10}) == Approx(4.0 + 0.25 * 8));   // nearer the second box
+  CHECK(rm::target_size(s, {0, 200, -10}) == 8.0);
+}
+
 TEST_CASE("estimate_cells: the cell-count model matches HXT and Delaunay on a uniform box", "[cfd_mesh][generator]") {
   rm::MeshGenSpec s;
   s.x_min = 0, s.x_max = 40, s.y_min = 0, s.y_max = 30, s.height = 20;
