@@ -56,7 +56,9 @@ casefile::Schema mesh_tool_schema(const std::filesystem::path& case_file) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate, cache and check the CFD mesh of a rotorship case"};
-  std::string case_file, out, cache_dir = "mesh-cache";
+  // The cache rotorship-cfd uses by default (<parent of its default --out out/NAME>/mesh_cache),
+  // so that this tool can generate a case's mesh ahead of a run.
+  std::string case_file, out, cache_dir = "out/mesh_cache";
   int threads = 1;
   bool ascii = false, no_cache = false;
   std::int64_t target_cells = 0;

@@ -56,7 +56,7 @@ std::string case_error(const std::string& text, const cf::Schema& s) {
 
 }  // namespace
 
-TEST_CASE("mesh_spec_from_case reads the geometry in SI", "[cfd_mesh][mesh_keys]") {
+TEST_CASE("cfd_mesh: mesh_spec_from_case reads the geometry in SI", "[cfd_mesh][mesh_keys]") {
   const cf::Schema s = schema();
   const cf::CaseFile c = cf::CaseFile::parse(small_case, "small.yaml", s);
   const rm::MeshGenSpec spec = rm::mesh_spec_from_case(c);
@@ -77,7 +77,7 @@ TEST_CASE("mesh_spec_from_case reads the geometry in SI", "[cfd_mesh][mesh_keys]
   CHECK_FALSE(rm::case_reads_mesh_file(c));
 }
 
-TEST_CASE("mesh_spec_from_case names missing and inconsistent keys", "[cfd_mesh][mesh_keys]") {
+TEST_CASE("cfd_mesh: mesh_spec_from_case names missing and inconsistent keys", "[cfd_mesh][mesh_keys]") {
   const cf::Schema s = schema();
   std::string no_size = small_case;
   no_size.replace(no_size.find("    cell_size: 6 m\n"), 19, "");
@@ -91,7 +91,7 @@ TEST_CASE("mesh_spec_from_case names missing and inconsistent keys", "[cfd_mesh]
                                          Catch::Contains("must lie strictly inside the domain"));
 }
 
-TEST_CASE("load_case_mesh generates once, then the cache returns the identical mesh", "[cfd_mesh][mesh_cache]") {
+TEST_CASE("cfd_mesh: load_case_mesh generates once, then the cache returns the identical mesh", "[cfd_mesh][mesh_cache]") {
   TempDir dir("cache");
   rm::test::write_text(dir / "case.yaml", small_case);
   const cf::Schema s = schema();
@@ -114,7 +114,7 @@ TEST_CASE("load_case_mesh generates once, then the cache returns the identical m
   CHECK(entries == 1);  // the .msh only, no temporary file
 }
 
-TEST_CASE("mesh_cache_key changes with every generation input", "[cfd_mesh][mesh_cache]") {
+TEST_CASE("cfd_mesh: mesh_cache_key changes with every generation input", "[cfd_mesh][mesh_cache]") {
   const cf::Schema s = schema();
   const rm::MeshGenSpec base = rm::mesh_spec_from_case(cf::CaseFile::parse(small_case, "small.yaml", s));
   const std::string k = rm::mesh_cache_key(base);
@@ -134,7 +134,7 @@ TEST_CASE("mesh_cache_key changes with every generation input", "[cfd_mesh][mesh
   CHECK(rm::mesh_cache_key(t) != k);
 }
 
-TEST_CASE("load_case_mesh reads cfd.mesh.file relative to the case file", "[cfd_mesh][mesh_cache]") {
+TEST_CASE("cfd_mesh: load_case_mesh reads cfd.mesh.file relative to the case file", "[cfd_mesh][mesh_cache]") {
   TempDir dir("mesh_file");
   std::filesystem::create_directories(dir / "sub");
   rm::TetMesh m;

@@ -37,7 +37,7 @@ double area_of(const rm::MeshStats& st, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("generate_mesh: hangar domain volume, group areas and orientation match the geometry", "[cfd_mesh][generator]") {
+TEST_CASE("cfd_mesh: generate_mesh: hangar domain volume, group areas and orientation match the geometry", "[cfd_mesh][generator]") {
   const rm::MeshGenSpec s = small_hangar();
   const rm::TetMesh m = rm::generate_mesh(s);
   const rm::MeshStats st = rm::mesh_stats(m);
@@ -80,7 +80,7 @@ TEST_CASE("generate_mesh: hangar domain volume, group areas and orientation matc
   CHECK(st.min_quality > 0.1);
 }
 
-TEST_CASE("generate_mesh: cells in a refinement box are finer by the size ratio cubed", "[cfd_mesh][generator]") {
+TEST_CASE("cfd_mesh: generate_mesh: cells in a refinement box are finer by the size ratio cubed", "[cfd_mesh][generator]") {
   rm::MeshGenSpec s;
   s.x_min = 0, s.x_max = 60, s.y_min = 0, s.y_max = 60, s.height = 40;
   s.cell_size = 4;
@@ -103,7 +103,7 @@ TEST_CASE("generate_mesh: cells in a refinement box are finer by the size ratio 
   CHECK(ratio < 64.0 * 2.0);
 }
 
-TEST_CASE("target_size blends each refinement box linearly to the far-field size", "[cfd_mesh][generator]") {
+TEST_CASE("cfd_mesh: target_size blends each refinement box linearly to the far-field size", "[cfd_mesh][generator]") {
   rm::MeshGenSpec s;
   s.cell_size = 8;
   s.size_gradient = 0.25;
@@ -118,7 +118,7 @@ TEST_CASE("target_size blends each refinement box linearly to the far-field size
   CHECK(rm::target_size(s, {0, 200, -10}) == 8.0);
 }
 
-TEST_CASE("estimate_cells: the cell-count model matches HXT and Delaunay on a uniform box", "[cfd_mesh][generator]") {
+TEST_CASE("cfd_mesh: estimate_cells: the cell-count model matches HXT and Delaunay on a uniform box", "[cfd_mesh][generator]") {
   rm::MeshGenSpec s;
   s.x_min = 0, s.x_max = 40, s.y_min = 0, s.y_max = 30, s.height = 20;
   s.cell_size = 1.6;
@@ -136,7 +136,7 @@ TEST_CASE("estimate_cells: the cell-count model matches HXT and Delaunay on a un
   }
 }
 
-TEST_CASE("generate_mesh: target_cells scales the sizes to within 25 % of the target", "[cfd_mesh][generator]") {
+TEST_CASE("cfd_mesh: generate_mesh: target_cells scales the sizes to within 25 % of the target", "[cfd_mesh][generator]") {
   // Justification of 25 %: the first pass is sized by estimate_cells (within
   // ~15 % on uniform meshes, more with blend layers and obstacles); a pass off
   // by more than 20 % is rescaled by (N/target)^(1/3) and meshed again, and
@@ -152,7 +152,7 @@ TEST_CASE("generate_mesh: target_cells scales the sizes to within 25 % of the ta
   CHECK(report.size_scale < 1.0);  // 40k cells need finer sizes than the spec's ~10k
 }
 
-TEST_CASE("generate_mesh: validation names what is wrong", "[cfd_mesh][generator]") {
+TEST_CASE("cfd_mesh: generate_mesh: validation names what is wrong", "[cfd_mesh][generator]") {
   rm::MeshGenSpec s = small_hangar();
   s.boxes[0].x_max = 50;  // through the north side
   CHECK_THROWS_WITH(rm::generate_mesh(s), Catch::Contains("box 0 ('hangar'): must lie strictly inside the domain"));
