@@ -52,7 +52,8 @@ std::string temporary_name(std::string_view name) {
   return temp;
 }
 
-void write_file_atomic(const std::filesystem::path& dir, std::string_view name, std::string_view bytes) {
+void write_file_atomic(const std::filesystem::path& dir, std::string_view name, std::string_view bytes,
+                       std::vector<std::string>* deferred_unlinks) {
   const std::string final_path = (dir / std::string(name)).string();
   const std::string temp_path = (dir / temporary_name(name)).string();
   write_all(temp_path, bytes, final_path);
@@ -64,7 +65,8 @@ void write_file_atomic(const std::filesystem::path& dir, std::string_view name, 
   // or the file system lacks RENAME_EXCHANGE (NFS, Lustre: EINVAL), plain
   // rename(2) does the same job.
   if (::renameat2(AT_FDCWD, temp_path.c_str(), AT_FDCWD, final_path.c_str(), RENAME_EXCHANGE) == 0) {
-    ::unlink(temp_path.c_str());
+    if (deferred_unlinks) deferred_unlinks->push_back(temp_path);
+    else ::unlink(temp_path.c_str());
     return;
   }
   if (::rename(temp_path.c_str(), final_path.c_str()) != 0) {
@@ -72,6 +74,11 @@ void write_file_atomic(const std::filesystem::path& dir, std::string_view name, 
     ::unlink(temp_path.c_str());
     throw ProtocolError(final_path + ": cannot rename " + temp_path + " over it: " + errno_text(err));
   }
+}
+
+void unlink_all(std::vector<std::string>& paths) {
+  for (const std::string& p : paths) ::unlink(p.c_str());
+  paths.clear();
 }
 
 std::optional<std::string> read_file_if_exists(const std::filesystem::path& path) {

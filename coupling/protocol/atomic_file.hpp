@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rotorship::protocol {
 
@@ -23,7 +24,15 @@ std::string temporary_name(std::string_view name);
 
 /// Writes `bytes` to dir/name atomically. Throws ProtocolError naming the file
 /// and the errno text on any failure (and removes the temporary).
-void write_file_atomic(const std::filesystem::path& dir, std::string_view name, std::string_view bytes);
+/// If `deferred_unlinks` is given and the names were exchanged, the old
+/// content's path is appended to it instead of being unlinked at once, so a
+/// caller can take that unlink off its critical path (unlink_all()); it must
+/// do so before it writes the same name again.
+void write_file_atomic(const std::filesystem::path& dir, std::string_view name, std::string_view bytes,
+                       std::vector<std::string>* deferred_unlinks = nullptr);
+
+/// Unlinks every path in `paths` (ignoring errors) and clears it.
+void unlink_all(std::vector<std::string>& paths);
 
 /// The whole content of `path`, or nullopt if it does not exist (ENOENT).
 /// Other failures throw ProtocolError naming the file.

@@ -11,9 +11,13 @@
 namespace rotorship::protocol {
 
 std::string host_name() {
-  char buffer[256] = {};
-  if (gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "unknown-host";
-  return buffer;
+  // Read once per process: it is part of every temporary file name.
+  static const std::string name = [] {
+    char buffer[256] = {};
+    if (gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return std::string("unknown-host");
+    return std::string(buffer);
+  }();
+  return name;
 }
 
 long process_id() { return static_cast<long>(getpid()); }

@@ -43,6 +43,9 @@ std::string run_of_file(const std::filesystem::path& path, const std::string& na
 }  // namespace
 
 struct Participant::Impl {
+  /// Old contents swapped out by this side's writes, unlinked once the side
+  /// starts waiting (off the critical path of the round trip).
+  std::vector<std::string> pending_unlinks;
   std::optional<Heartbeat> heartbeat;
   std::optional<PeerWatch> watch;
   Clock::time_point last_liveness_check = Clock::now();
@@ -194,7 +197,8 @@ std::int64_t Participant::known_peer_step() const {
 }
 
 void Participant::set_flag(Side owner, Check check, std::int64_t step) {
-  write_file_atomic(m_dir, file_name_flag(owner), format_flag(Flag{check, m_session.run, step}));
+  write_file_atomic(m_dir, file_name_flag(owner), format_flag(Flag{check, m_session.run, step}),
+                    &m_impl->pending_unlinks);
 }
 
 std::string Participant::read_data(const std::string& name, std::int64_t step) {
@@ -211,6 +215,7 @@ std::string Participant::wait_for_peer_data(Side flag_owner, Check check, std::i
   const std::string where = path.string();
   const std::string waiting_for = side_name(m_side) + " waits for " + what + " " + describe_step(step);
   std::optional<Clock::time_point> stale_since;
+  unlink_all(m_impl->pending_unlinks);
   auto flag_ready = [&]() {
     const auto text = read_file_if_exists(path);
     if (!text) throw ProtocolError(where + ": missing (flag files exist from the start and are only replaced)");
@@ -241,6 +246,7 @@ std::string Participant::wait_for_peer_data(Side flag_owner, Check check, std::i
 }
 
 void Participant::wait_until_taken(const std::string& what) {
+  unlink_all(m_impl->pending_unlinks);
   if (!m_announced) return;
   const std::filesystem::path path = m_dir / file_name_flag(m_side);
   const std::string where = path.string();
@@ -275,7 +281,7 @@ void Participant::send_trim(const LoadsMessage& trim) {
   if (trim.step != -1)
     throw ProtocolError("send_trim: the trim message carries step -1, got step " + std::to_string(trim.step));
   const std::string bytes = encode_loads(trim, DataKind::trim, m_session.run);
-  write_file_atomic(m_dir, data_file_name(DataKind::trim), bytes);
+  write_file_atomic(m_dir, data_file_name(DataKind::trim), bytes, &m_impl->pending_unlinks);
   set_flag(m_side, Check::trim, -1);
   m_announced = true;
   m_announced_step = -1;
@@ -293,7 +299,7 @@ void Participant::send_loads(const LoadsMessage& loads) {
                         std::to_string(m_next_step));
   const std::string bytes = encode_loads(loads, DataKind::loads, m_session.run);
   wait_until_taken(m_announced_step == -1 ? "trim.dat" : "loads.dat");
-  write_file_atomic(m_dir, data_file_name(DataKind::loads), bytes);
+  write_file_atomic(m_dir, data_file_name(DataKind::loads), bytes, &m_impl->pending_unlinks);
   set_flag(m_side, Check::ready, loads.step);
   m_announced = true;
   m_announced_step = loads.step;
@@ -366,7 +372,7 @@ void Participant::send_velocities(const VelocitiesMessage& velocities) {
                         std::to_string(m_expected_points) + " requested points");
   const std::string bytes = encode_velocities(velocities, m_session.run);
   wait_until_taken("velocities.dat");
-  write_file_atomic(m_dir, data_file_name(DataKind::velocities), bytes);
+  write_file_atomic(m_dir, data_file_name(DataKind::velocities), bytes, &m_impl->pending_unlinks);
   set_flag(m_side, Check::ready, velocities.step);
   m_announced = true;
   m_announced_step = velocities.step;
@@ -388,6 +394,7 @@ void Participant::finish(ExitStatus status, const std::string& reason) {
   e.reason = reason;
   disarm_exit_guard(m_guard_slot);
   if (m_impl->heartbeat) m_impl->heartbeat->stop();
+  unlink_all(m_impl->pending_unlinks);
   write_file_atomic(m_dir, file_name_exit(m_side), format_exit(e));
 }
 
