@@ -52,7 +52,8 @@ EulerSolver::EulerSolver(const FvMesh& mesh, const parallel::Communicator& comm,
   m_face_speed.assign(static_cast<std::size_t>(mesh.n_faces + mesh.n_bfaces), 0.0);
   m_b_inside.assign(static_cast<std::size_t>(mesh.n_bfaces), Prim{});
   m_b_ghost.assign(static_cast<std::size_t>(mesh.n_bfaces), Prim{});
-  const double k3 = params.venkat_k * params.venkat_k * params.venkat_k;
+  const double kl = params.venkat_k / params.limiter_length;
+  const double k3 = kl * kl * kl;
   m_eps2_factor.resize(no);
   for (std::size_t c = 0; c < no; ++c) m_eps2_factor[c] = k3 * mesh.volume[c];
 }

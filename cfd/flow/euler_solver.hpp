@@ -35,10 +35,13 @@ struct SolverParams {
   flux::AusmUpParams flux;
   bool second_order = true;
   bool limiter = true;
-  double venkat_k = 5.0;  ///< Venkatakrishnan K: eps^2 = K^3 V_c ref^2 per variable
+  double venkat_k = 5.0;  ///< Venkatakrishnan K: eps^2 = K^3 (V_c / L^3) ref^2 per variable
+  double limiter_length = 1.0;  ///< L (m), the length h = V^(1/3) is measured in
   double cfl = 0.8;       ///< used when fixed_dt <= 0
   double fixed_dt = 0.0;  ///< s; > 0 fixes the time step
-  Prim reference{1.0, 1.0, 1.0, 1.0, 1.0};  ///< scales for the limiter (rho, |u|, |u|, |u|, p)
+  /// Scales of the variations the limiter sees (rho, u, v, w, p); at low Mach
+  /// (rho U^2 / a^2, U, U, U, rho U^2), not the free-stream values.
+  Prim reference{1.0, 1.0, 1.0, 1.0, 1.0};
 };
 
 struct StepInfo {
@@ -60,6 +63,7 @@ class EulerSolver {
 
   void set_initial(const std::function<Prim(const Vec3&)>& state);
   void add_source(std::unique_ptr<source::MomentumSource> s) { m_sources.push_back(std::move(s)); }
+  std::span<const std::unique_ptr<source::MomentumSource>> sources() const { return m_sources; }
 
   /// One SSP-RK3 step of dt = min(fixed or CFL step, dt_limit). Collective.
   /// Throws PositivityError (see restore_previous_step()).

@@ -1,0 +1,105 @@
+#include "case_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "cfd/bc/far_field.hpp"
+#include "cfd/bc/slip_wall.hpp"
+#include "cfd/bc/subsonic_inflow.hpp"
+#include "cfd/bc/subsonic_outflow.hpp"
+
+namespace rotorship::cfd::app {
+
+CaseSetup read_case_setup(const casefile::CaseFile& c) {
+  CaseSetup s;
+  s.name = c.text("case.name");
+  s.density = c.quantity("atmosphere.density");
+  s.pressure = c.quantity("atmosphere.pressure");
+  s.params.gas.gamma = c.quantity("atmosphere.gamma");
+  s.wind.speed = c.quantity("wind.speed");
+  s.wind.from_direction = c.quantity("wind.from_direction");
+  s.wind.kind = bc::WindProfile::parse_kind(c.text("wind.profile"));
+  s.wind.reference_height = c.quantity("wind.reference_height");
+  s.wind.power_law_exponent = c.quantity("wind.power_law_exponent");
+  s.wind.roughness_length = c.quantity("wind.roughness_length");
+  s.wind.ground_z = 0.0;  // generated domains stand on the ground plane z = 0 (cfd/mesh)
+
+  const double a = std::sqrt(s.params.gas.gamma * s.pressure / s.density);
+  s.params.fixed_dt = c.has("cfd.time_step") ? c.quantity("cfd.time_step") : 0.0;
+  s.params.cfl = c.quantity("cfd.cfl");
+  s.end_time = c.has("cfd.end_time") ? c.quantity("cfd.end_time") : c.quantity("coupling.duration");
+  s.params.second_order = c.integer("cfd.scheme.order") == 2;
+  s.params.limiter = c.boolean("cfd.scheme.limiter");
+  s.params.venkat_k = c.quantity("cfd.scheme.limiter_k");
+  s.params.flux.mach_cutoff =
+      c.has("cfd.scheme.mach_cutoff") ? c.quantity("cfd.scheme.mach_cutoff") : std::max(0.01, s.wind.speed / a);
+  // Limiter scales of a low-Mach flow: velocity U, pressure rho U^2, density rho U^2 / a^2.
+  const double u_scale = std::max(s.wind.speed, 0.01 * a);
+  s.params.reference = {s.density * u_scale * u_scale / (a * a), u_scale, u_scale, u_scale,
+                        s.density * u_scale * u_scale};
+
+  for (const auto& b : c.items("cfd.boundaries")) {
+    CaseSetup::Boundary bd;
+    bd.group = b.text("group");
+    bd.type = b.text("type");
+    bd.pressure = b.has("pressure") ? b.quantity("pressure") : s.pressure;
+    for (const auto& o : s.boundaries)
+      if (o.group == bd.group)
+        throw std::runtime_error(b.where("group") + ": cfd.boundaries: group '" + bd.group + "' is mapped twice");
+    s.boundaries.push_back(bd);
+  }
+
+  OutputSettings& o = s.output;
+  o.progress_every = static_cast<int>(c.integer("cfd.output.progress_every"));
+  o.snapshot_interval = c.quantity("cfd.output.snapshot_interval");
+  o.slice_interval = c.quantity("cfd.output.slice_interval");
+  o.probe_interval = c.quantity("cfd.output.probe_interval");
+  o.checkpoint_interval = c.quantity("cfd.output.checkpoint_interval");
+  if (c.has("cfd.output.slices"))
+    for (const auto& it : c.items("cfd.output.slices")) {
+      io::PlaneSlice sl;
+      sl.name = it.text("name");
+      sl.origin = it.vector3("origin");
+      sl.u_axis = it.vector3("u_axis");
+      sl.v_axis = it.vector3("v_axis");
+      sl.nu = static_cast<int>(it.integer("nu"));
+      sl.nv = static_cast<int>(it.integer("nv"));
+      o.slices.push_back(sl);
+    }
+  if (c.has("cfd.output.probes"))
+    for (const auto& it : c.items("cfd.output.probes")) o.probes.push_back({it.text("name"), it.vector3("position")});
+
+  if (c.has("cfd.airwake_database")) {
+    AirwakeLattice l;
+    l.lower = c.vector3("cfd.airwake_database.lower");
+    l.upper = c.vector3("cfd.airwake_database.upper");
+    l.nx = static_cast<int>(c.integer("cfd.airwake_database.nx"));
+    l.ny = static_cast<int>(c.integer("cfd.airwake_database.ny"));
+    l.nz = static_cast<int>(c.integer("cfd.airwake_database.nz"));
+    l.interval = c.quantity("cfd.airwake_database.interval");
+    l.file = c.text("cfd.airwake_database.file");
+    s.airwake = l;
+  }
+  return s;
+}
+
+std::vector<std::unique_ptr<bc::BoundaryCondition>> make_boundaries(const CaseSetup& s) {
+  std::vector<std::unique_ptr<bc::BoundaryCondition>> out;
+  for (const auto& b : s.boundaries) {
+    if (b.type == "slip-wall")
+      out.push_back(std::make_unique<bc::SlipWall>(b.group, s.params.gas));
+    else if (b.type == "far-field")
+      out.push_back(std::make_unique<bc::FarField>(b.group, s.params.gas, s.density, s.pressure, s.wind));
+    else if (b.type == "inflow")
+      out.push_back(std::make_unique<bc::SubsonicInflow>(b.group, s.density, s.wind));
+    else if (b.type == "outflow")
+      out.push_back(std::make_unique<bc::SubsonicOutflow>(b.group, b.pressure));
+    else
+      throw std::runtime_error("cfd.boundaries: unknown type '" + b.type +
+                               "' (expected slip-wall, far-field, inflow, outflow)");
+  }
+  return out;
+}
+
+}  // namespace rotorship::cfd::app

@@ -1,0 +1,228 @@
+// rotorship-cfd: the MPI-parallel Euler solver of the rotor/ship airwake.
+//   mpirun -np N rotorship-cfd CASE.yaml --standalone [--out DIR] [--restart DIR]
+// Standalone: rotor-free airwake (or actuator-disk rotors from cfd.rotors[]),
+// snapshots, slices, probes, checkpoints. Rank 0 prints one progress line
+// every cfd.output.progress_every steps.
+
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "cfd/app/case_setup.hpp"
+#include "cfd/app/cfd_keys.hpp"
+#include "cfd/flow/euler_solver.hpp"
+#include "cfd/io/checkpoint.hpp"
+#include "cfd/io/plane_slice.hpp"
+#include "cfd/io/probe_recorder.hpp"
+#include "cfd/io/vtu_writer.hpp"
+#include "cfd/mesh/mesh_cache.hpp"
+#include "cfd/mesh/mesh_check.hpp"
+#include "cfd/parallel/local_mesh.hpp"
+#include "cfd/sample/point_sampler.hpp"
+#include "coupling/case/case_file.hpp"
+#ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
+#include "cfd/source/rotor_sources.hpp"
+#endif
+
+namespace fs = std::filesystem;
+using namespace rotorship;
+using namespace rotorship::cfd;
+
+namespace {
+
+// The next multiple of `interval` strictly after t (intervals <= 0: never).
+double next_time(double t, double interval) {
+  if (!(interval > 0.0)) return std::numeric_limits<double>::infinity();
+  return (std::floor(t / interval + 1e-9) + 1.0) * interval;
+}
+
+std::string hms(double seconds) {
+  if (!std::isfinite(seconds)) return "--:--:--";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+int run(int argc, char** argv, const parallel::Communicator& comm) {
+  CLI::App cli{"rotorship-cfd: finite-volume Euler solver of the rotorcraft/ship airwake"};
+  std::string case_path, out_dir, restart_dir, cache_dir;
+  bool standalone = false;
+  long max_steps = -1;
+  int mesh_threads = 1;
+  cli.add_option("case", case_path, "case file (YAML)")->required()->check(CLI::ExistingFile);
+  cli.add_flag("--standalone", standalone, "run without the flight simulation (airwake, actuator-disk rotors)");
+  cli.add_option("--out", out_dir, "output directory (default out/<case.name>)");
+  cli.add_option("--restart", restart_dir, "checkpoint directory to continue from (same rank count)");
+  cli.add_option("--mesh-cache", cache_dir, "mesh cache directory (default <out>/../mesh_cache)");
+  cli.add_option("--max-steps", max_steps, "stop after this many steps (tests, benchmarks)");
+  cli.add_option("--mesh-threads", mesh_threads, "threads for mesh generation on rank 0");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return comm.is_root() ? cli.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
+  }
+  if (!standalone)
+    throw std::runtime_error(
+        "coupled mode (with rotorship-flightsim through the exchange directory) is not built into this "
+        "rotorship-cfd yet: run with --standalone");
+
+  const casefile::Schema schema = app::cfd_schema();
+  const casefile::CaseFile cf = casefile::CaseFile::load(case_path, schema);
+  const app::CaseSetup setup = app::read_case_setup(cf);
+  if (out_dir.empty()) out_dir = "out/" + setup.name;
+  const fs::path out(out_dir);
+  if (cache_dir.empty()) cache_dir = (out.parent_path().empty() ? fs::path(".") : out.parent_path()) / "mesh_cache";
+  if (comm.is_root()) fs::create_directories(out);
+  comm.barrier();
+
+  // Mesh on rank 0, checked against the boundary mapping, then scattered.
+  mesh::TetMesh global;
+  const auto t_mesh = std::chrono::steady_clock::now();
+  std::string mesh_error;
+  if (comm.is_root()) {
+    try {
+      mesh::MeshSource src;
+      global = mesh::load_case_mesh(cf, cache_dir, &src, mesh_threads);
+      std::vector<std::string> mapped;
+      for (const auto& b : setup.boundaries) mapped.push_back(b.group);
+      mesh::check_mesh(global, mapped).throw_if_failed(src.file.string());
+      std::printf("mesh: %zu cells, %zu nodes from %s%s\n", global.tets.size(), global.nodes.size(),
+                  src.file.string().c_str(), src.generated ? " (generated)" : (src.cache_hit ? " (cache)" : ""));
+    } catch (const std::exception& e) {
+      mesh_error = e.what();
+    }
+  }
+  comm.broadcast(mesh_error, 0);
+  if (!mesh_error.empty()) throw std::runtime_error(mesh_error);
+  const parallel::LocalMesh local = parallel::distribute_mesh(comm.is_root() ? &global : nullptr, comm);
+  global = mesh::TetMesh{};
+  const flow::FvMesh fvm = flow::build_fv_mesh(local, comm);
+
+  flow::SolverParams params = setup.params;
+  double volume = 0.0;
+  for (std::int32_t c = 0; c < fvm.n_owned; ++c) volume += fvm.volume[c];
+  params.limiter_length = std::cbrt(comm.sum_in_rank_order(volume));
+  flow::EulerSolver solver(fvm, comm, params, app::make_boundaries(setup));
+  solver.set_initial([&](const flow::Vec3& x) {
+    const flow::Vec3 u = setup.wind.velocity(x);
+    return flow::Prim{setup.density, u[0], u[1], u[2], setup.pressure};
+  });
+#ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
+  for (auto& s : source::make_rotor_sources(cf)) solver.add_source(std::move(s));
+#endif
+  if (!restart_dir.empty()) io::read_checkpoint(solver, restart_dir);
+  const bool restarted = !restart_dir.empty();
+
+  const sample::PointSampler sampler(fvm);
+  io::ProbeRecorder probes(setup.output.probes, out / "probes.csv", comm.is_root(), restarted);
+  const auto& o = setup.output;
+  double t_snap = restarted ? next_time(solver.time(), o.snapshot_interval) : 0.0;
+  double t_slice = restarted ? next_time(solver.time(), o.slice_interval) : 0.0;
+  double t_probe = restarted ? next_time(solver.time(), o.probe_interval) : 0.0;
+  double t_ckpt = next_time(solver.time(), o.checkpoint_interval);
+  std::vector<std::pair<double, fs::path>> snapshots;
+  const std::int64_t cells = fvm.global_cells;
+  const double bytes = static_cast<double>(comm.sum(static_cast<std::int64_t>(solver.bytes())));
+  if (comm.is_root())
+    std::printf("solver: %lld cells on %d ranks, %.0f bytes/cell, setup %.1f s; AUSM+-up M_co %.4f, %s order%s, %s\n",
+                static_cast<long long>(cells), comm.size(), bytes / static_cast<double>(cells),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count(),
+                setup.params.flux.mach_cutoff, setup.params.second_order ? "second" : "first",
+                setup.params.limiter ? " limited" : "",
+                setup.params.fixed_dt > 0.0 ? ("dt " + std::to_string(setup.params.fixed_dt) + " s").c_str()
+                                            : ("CFL " + std::to_string(setup.params.cfl)).c_str());
+
+  auto outputs = [&](bool force) {
+    const double t = solver.time();
+    const bool snap = force || t >= t_snap * (1.0 - 1e-12);
+    const bool slice = !o.slices.empty() && (force || t >= t_slice * (1.0 - 1e-12));
+    const bool probe = !probes.empty() && (t >= t_probe * (1.0 - 1e-12) || o.probe_interval <= 0.0);
+    if (!(snap && o.snapshot_interval > 0.0) && !slice && !probe && !force) return;
+    solver.refresh_derived();
+    if (snap && (o.snapshot_interval > 0.0 || force)) {
+      const fs::path p = io::write_snapshot(solver, out / "snapshots", "flow");
+      snapshots.emplace_back(t, p);
+      if (comm.is_root()) io::write_collection(out / "snapshots", "flow", snapshots);
+      t_snap = next_time(t, o.snapshot_interval);
+    }
+    if (slice) {
+      for (const auto& sl : o.slices) io::write_slice(solver, sampler, sl, out / "slices");
+      t_slice = next_time(t, o.slice_interval);
+    }
+    if (probe) {
+      probes.record(solver, sampler);
+      t_probe = next_time(t, o.probe_interval);
+    }
+  };
+
+  outputs(false);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t step0 = solver.step_count();
+  const double time0 = solver.time();
+  while (solver.time() < setup.end_time * (1.0 - 1e-12) && (max_steps < 0 || solver.step_count() - step0 < max_steps)) {
+    flow::StepInfo info;
+    try {
+      info = solver.step(setup.end_time - solver.time());
+    } catch (const flow::PositivityError& e) {
+      solver.restore_previous_step();
+      io::write_checkpoint(solver, out / "checkpoint_failure");
+      if (comm.is_root())
+        std::fprintf(stderr, "rotorship-cfd: %s\nrotorship-cfd: state of the step's start written to %s\n", e.what(),
+                     (out / "checkpoint_failure").string().c_str());
+      return 3;
+    }
+    const std::int64_t done = solver.step_count() - step0;
+    if (comm.is_root() && (done % o.progress_every == 0 || solver.time() >= setup.end_time * (1.0 - 1e-12))) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = done / std::max(wall, 1e-9);
+      const double sim_rate = (solver.time() - time0) / std::max(wall, 1e-9);
+      const double eta = (setup.end_time - solver.time()) / std::max(sim_rate, 1e-300);
+      std::printf("step %lld  t %.5f s  dt %.3e s  CFL %.3f  res %.3e  %.2f steps/s  %.3g cell-steps/s/core  ETA %s\n",
+                  static_cast<long long>(solver.step_count()), solver.time(), info.dt, info.cfl, info.residual, rate,
+                  rate * static_cast<double>(cells) / comm.size(), hms(eta).c_str());
+#ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
+      for (const auto& s : solver.sources())
+        if (const auto* l = source::rotor_loads(*s)) std::printf("  %s\n", source::format_loads(s->name(), *l).c_str());
+#endif
+      std::fflush(stdout);
+    }
+    outputs(false);
+    if (solver.time() >= t_ckpt * (1.0 - 1e-12)) {
+      io::write_checkpoint(solver, out / "checkpoint");
+      t_ckpt = next_time(solver.time(), o.checkpoint_interval);
+    }
+  }
+  io::write_checkpoint(solver, out / "checkpoint");
+  outputs(true);
+  if (comm.is_root()) std::printf("done: step %lld, t %.6f s\n", static_cast<long long>(solver.step_count()), solver.time());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rc = 0;
+  {
+    parallel::Communicator comm(MPI_COMM_WORLD);
+    try {
+      rc = run(argc, argv, comm);
+    } catch (const casefile::CaseError& e) {
+      if (comm.is_root()) std::cerr << "rotorship-cfd: case file errors:\n" << e.what() << "\n";
+      rc = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "rotorship-cfd (rank " << comm.rank() << "): " << e.what() << "\n";
+      rc = 1;
+    }
+  }
+  if (rc != 0 && rc != 2 && rc != 3) MPI_Abort(MPI_COMM_WORLD, rc);
+  MPI_Finalize();
+  return rc;
+}
