@@ -48,6 +48,14 @@ Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<doubl
     : m_x(std::move(x)), m_y(std::move(y)), m_v(std::move(values)), m_name(std::move(name)) {
   check_grid(m_x, m_name, "row");
   check_grid(m_y, m_name, "column");
+  auto uniform_step = [](const std::vector<double>& g) {
+    const double dx = (g.back() - g.front()) / static_cast<double>(g.size() - 1);
+    for (std::size_t i = 1; i < g.size(); ++i)
+      if (std::abs(g[i] - g[i - 1] - dx) > 1e-9 * std::abs(dx)) return 0.0;
+    return dx;
+  };
+  m_dx = uniform_step(m_x);
+  m_dy = uniform_step(m_y);
   if (m_v.size() != m_x.size() * m_y.size())
     throw std::invalid_argument("table '" + m_name + "': expected " + std::to_string(m_x.size() * m_y.size()) +
                                 " values, has " + std::to_string(m_v.size()));
@@ -56,7 +64,11 @@ Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<doubl
 double Table2D::operator()(double x, double y) const {
   x = std::clamp(x, m_x.front(), m_x.back());
   y = std::clamp(y, m_y.front(), m_y.back());
-  const std::size_t i = bracket(m_x, x), j = bracket(m_y, y);
+  auto index = [](const std::vector<double>& g, double step, double v) {
+    if (step > 0) return std::min(static_cast<std::size_t>((v - g.front()) / step), g.size() - 2);
+    return bracket(g, v);
+  };
+  const std::size_t i = index(m_x, m_dx, x), j = index(m_y, m_dy, y);
   const double tx = (x - m_x[i]) / (m_x[i + 1] - m_x[i]);
   const double ty = (y - m_y[j]) / (m_y[j + 1] - m_y[j]);
   const std::size_t ny = m_y.size();

@@ -38,6 +38,7 @@ class Table2D {
  private:
   std::vector<double> m_x, m_y, m_v;
   std::string m_name;
+  double m_dx = 0, m_dy = 0;  ///< > 0 when that grid is uniform (O(1) lookup)
 };
 
 /// Index i with grid[i] <= x < grid[i+1] (x already clamped); binary search.

@@ -113,10 +113,19 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
     torque += m_blade.dot(e_up);  // aerodynamic moment about the shaft, + in the sense of rotation is against drag
 
     // lag damper: force along the damper, F = CLAG * stroke rate (parameters.yaml lag_damper)
-    const double th_d = theta_root;
-    const double hd = 1e-6;
-    const double dd_db = (damper_length(bs.flap + hd, bs.lag, th_d) - damper_length(bs.flap - hd, bs.lag, th_d)) / (2 * hd);
-    const double dd_dz = (damper_length(bs.flap, bs.lag + hd, th_d) - damper_length(bs.flap, bs.lag - hd, th_d)) / (2 * hd);
+    // d(length)/d(flap), d(length)/d(lag) analytically from the damper vector
+    double dd_db, dd_dz;
+    {
+      const auto& gd = d.lag_damper_geometry;  // A, B, C, D, R
+      const double zz = bs.lag + d.lag_spring_zero;
+      const double szz = std::sin(zz), czz = std::cos(zz), sth = std::sin(theta_root), cth = std::cos(theta_root);
+      const double bd = gd[1] * czz + gd[3] * szz, bd_z = -gd[1] * szz + gd[3] * czz;
+      const double vx = gd[0] * sb + gd[2] + bd * cb, vy = -gd[4] * cth - gd[1] * szz + gd[3] * czz,
+                   vz = gd[0] * cb - gd[4] * sth - bd * sb;
+      const double len = std::sqrt(vx * vx + vy * vy + vz * vz);
+      dd_db = (vx * (gd[0] * cb - bd * sb) + vz * (-gd[0] * sb - bd * cb)) / len;
+      dd_dz = (vx * bd_z * cb + vy * (-gd[1] * czz - gd[3] * szz) + vz * (-bd_z * sb)) / len;
+    }
     const double damper_force = d.lag_damper_coefficient * (dd_db * bs.flap_rate + dd_dz * bs.lag_rate);
     Qb += -damper_force * dd_db;
     Qz += -damper_force * dd_dz - d.lag_spring * (bs.lag + d.lag_spring_zero);

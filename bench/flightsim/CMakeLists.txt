@@ -1,0 +1,2 @@
+add_executable(rotorship-bench-flightsim bench_flightsim.cpp)
+target_link_libraries(rotorship-bench-flightsim PRIVATE rotorship_flightsim_model)
