@@ -1,0 +1,134 @@
+// Sampling across ranks and checkpoint/restart, under mpirun with N ranks:
+//  1. a linear field sampled at 2000 random interior points (limiter off:
+//     the least-squares gradient is exact) equals the field to round-off, in the
+//     caller's order, whichever rank owns each point; a point outside the
+//     domain is an error that names it;
+//  2. 10 steps, checkpoint, 10 more, against a fresh solver restarted from
+//     the checkpoint for 10 steps: bit-for-bit equal.
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "cfd/bc/far_field.hpp"
+#include "cfd/bc/slip_wall.hpp"
+#include "cfd/io/checkpoint.hpp"
+#include "cfd/sample/point_sampler.hpp"
+#include "tests/unit/cfd/test_support.hpp"
+
+using namespace rotorship::cfd;
+using flow::Prim;
+using flow::Vec3;
+
+namespace {
+
+int failures = 0;
+void expect(bool ok, const char* what, int rank) {
+  if (!ok) {
+    ++failures;
+    if (rank == 0) std::printf("FAILED: %s\n", what);
+  }
+}
+
+Prim linear(const Vec3& x) {
+  return {1.2 + 0.01 * x[0], 3.0 + 2.0 * x[0] - 1.0 * x[1] + 0.5 * x[2], -1.0 + 0.3 * x[1], 0.7 * x[2] - 0.2 * x[0],
+          1.0e5 + 50.0 * x[1]};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  {
+    parallel::Communicator comm(MPI_COMM_WORLD);
+    mesh::BoxMeshSpec spec;
+    spec.upper = {2.0, 1.0, 1.0};
+    spec.nx = 14;
+    spec.ny = 8;
+    spec.nz = 7;
+    spec.perturbation = 0.2;
+    const auto tm = mesh::make_box_mesh(spec);
+    flow::SolverParams sp;
+    sp.limiter = false;
+    sp.flux.mach_cutoff = 0.05;
+    bc::WindProfile wind;
+    wind.speed = 10.0;
+    wind.from_direction = 200.0 * 3.14159265358979 / 180.0;
+    auto make = [&] {
+      return test::make_problem(
+          tm, sp,
+          [&](const std::string& n) -> std::unique_ptr<bc::BoundaryCondition> {
+            if (n == "z_max") return std::make_unique<bc::SlipWall>(n, sp.gas);
+            return std::make_unique<bc::FarField>(n, sp.gas, 1.2, 1.0e5, wind);
+          },
+          comm);
+    };
+
+    // 1. Sampling.
+    {
+      auto prob = make();
+      prob->solver->set_initial(linear);
+      prob->solver->refresh_derived();
+      const sample::PointSampler sampler(prob->mesh);
+      std::mt19937_64 rng(17);
+      // Away from the boundary, where the ghost states (far field, wall) are not the linear field.
+      std::uniform_real_distribution<double> ux(0.35, 1.65), uy(0.3, 0.7);
+      std::vector<Vec3> pts(2000);
+      for (auto& p : pts) p = {ux(rng), uy(rng), uy(rng)};
+      const double t0 = MPI_Wtime();
+      const auto w = sampler.sample(*prob->solver, pts, sample::PointSampler::Outside::error);
+      const double t1 = MPI_Wtime();
+      double worst = 0.0;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Prim e = linear(pts[i]);
+        for (int v = 0; v < 5; ++v) worst = std::max(worst, std::abs(w[i][v] - e[v]) / (v == 4 ? 1e5 : 3.0));
+      }
+      if (comm.is_root())
+        std::printf("ranks=%d sample_points=%zu max_relative_error=%.2e sample_time_ms=%.2f\n", comm.size(),
+                    pts.size(), worst, 1e3 * (t1 - t0));
+      expect(worst < 1e-12, "linear field sampled exactly", comm.rank());
+      bool threw = false;
+      std::vector<Vec3> outside{{1.0, 0.5, 0.5}, {3.5, 0.5, 0.5}};
+      try {
+        (void)sampler.velocity(*prob->solver, outside, sample::PointSampler::Outside::error, "probe");
+      } catch (const std::runtime_error& e) {
+        threw = std::string(e.what()).find("probe 1 at (3.5, 0.5, 0.5)") != std::string::npos;
+        if (comm.is_root()) std::printf("outside point: %s\n", e.what());
+      }
+      expect(threw, "outside point named", comm.rank());
+    }
+
+    // 2. Restart bit-for-bit at the same rank count.
+    {
+      const std::filesystem::path dir = std::filesystem::path("cfd_restart_test_" + std::to_string(comm.size()));
+      auto init = [&](const Vec3& x) {
+        const double g = std::exp(-((x[0] - 0.6) * (x[0] - 0.6) + (x[1] - 0.5) * (x[1] - 0.5)) / 0.02);
+        const Vec3 u = wind.velocity(x);
+        return Prim{1.2 * (1 + 0.02 * g), u[0], u[1] + 2.0 * g, u[2], 1.0e5 * (1 + 0.01 * g)};
+      };
+      sp.limiter = true;
+      auto a = make();
+      a->solver->set_initial(init);
+      for (int i = 0; i < 10; ++i) a->solver->step();
+      io::write_checkpoint(*a->solver, dir);
+      for (int i = 0; i < 10; ++i) a->solver->step();
+      auto b = make();
+      io::read_checkpoint(*b->solver, dir);
+      expect(b->solver->step_count() == 10, "restart step count", comm.rank());
+      for (int i = 0; i < 10; ++i) b->solver->step();
+      std::int64_t differ = 0;
+      for (int c = 0; c < a->mesh.n_owned; ++c)
+        for (int q = 0; q < 5; ++q) differ += a->solver->conserved()[c][q] != b->solver->conserved()[c][q];
+      differ = comm.sum(differ);
+      const bool same_time = a->solver->time() == b->solver->time();
+      if (comm.is_root()) std::printf("restart: %lld values differ, time equal %d\n", static_cast<long long>(differ), same_time);
+      expect(differ == 0 && same_time, "restart bit-for-bit", comm.rank());
+      comm.barrier();
+      if (comm.is_root()) std::filesystem::remove_all(dir);
+    }
+  }
+  MPI_Finalize();
+  return failures == 0 ? 0 : 1;
+}
