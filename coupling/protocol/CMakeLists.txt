@@ -2,6 +2,7 @@
 # atomic files, data files with CRC footers, waiting and peer liveness.
 add_library(rotorship_protocol STATIC
   atomic_file.cpp
+  case_hash.cpp
   crc32.cpp
   data_file.cpp
   exit_guard.cpp
@@ -27,3 +28,10 @@ target_link_libraries(rotorship-session PRIVATE rotorship_protocol CLI11::CLI11)
 # rotorship-exchange-peer --side cfd|flightsim --dir DIR --steps N [--peer-timeout S] [--seed K]
 add_executable(rotorship-exchange-peer exchange_peer_main.cpp)
 target_link_libraries(rotorship-exchange-peer PRIVATE rotorship_protocol_payload CLI11::CLI11)
+
+# Options from the case file's coupling.* keys and the case hash; only where the
+# case-file reader is built.
+if(TARGET rotorship_case)
+  add_library(rotorship_protocol_case STATIC case_options.cpp)
+  target_link_libraries(rotorship_protocol_case PUBLIC rotorship_protocol rotorship_case)
+endif()

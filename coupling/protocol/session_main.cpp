@@ -1,4 +1,4 @@
-// rotorship-session create --dir D --step 0.01 --case-hash H [--parent RUN --restart-step N]
+// rotorship-session create --dir D --step 0.01 (--case-hash H | --case-file F) [--parent RUN --restart-step N]
 // Creates D/session exclusively for a new run and prints its run id; the
 // launcher calls it before starting rotorship-cfd and rotorship-flightsim.
 
@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "coupling/protocol/case_hash.hpp"
 #include "coupling/protocol/errors.hpp"
 #include "coupling/protocol/session.hpp"
 
@@ -19,11 +20,16 @@ int main(int argc, char** argv) {
   rotorship::protocol::SessionSpec spec;
   create->add_option("--dir", dir, "exchange directory (created if missing; must hold no protocol file)")->required();
   create->add_option("--step", spec.coupling_step, "coupling step, s (the flight simulation's step)")->required();
-  create->add_option("--case-hash", spec.case_hash, "hash of the case file both programs read")->required();
+  std::string case_file;
+  auto* hash = create->add_option("--case-hash", spec.case_hash, "hash of the case file both programs read");
+  auto* file = create->add_option("--case-file", case_file, "the case file, hashed as protocol::case_file_hash does");
+  hash->excludes(file);
   create->add_option("--parent", spec.parent_run, "run id this run restarts from");
   create->add_option("--restart-step", spec.restart_step, "first coupling step of this run (restart)");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!case_file.empty()) spec.case_hash = rotorship::protocol::case_file_hash(case_file);
+    if (spec.case_hash.empty()) throw rotorship::protocol::ProtocolError("give --case-hash or --case-file");
     const rotorship::protocol::SessionInfo info = rotorship::protocol::create_session(dir, spec);
     std::printf("%s\n", info.run.c_str());
     return 0;

@@ -1,0 +1,14 @@
+#include "coupling/protocol/case_options.hpp"
+
+
+namespace rotorship::protocol {
+
+ParticipantOptions participant_options_from_case(const casefile::CaseFile& case_file, std::int64_t restart_step) {
+  ParticipantOptions o;
+  o.peer_timeout = case_file.quantity("coupling.peer_timeout");
+  o.coupling_step = case_file.quantity("coupling.step");
+  o.restart_step = restart_step;
+  return o;
+}
+
+}  // namespace rotorship::protocol

@@ -1,0 +1,21 @@
+#pragma once
+// Participant options from a validated case file (the lead's coupling.* keys:
+// coupling.peer_timeout, coupling.step); case_hash.hpp gives the hash the
+// launcher puts in `session` so that both programs prove they read the same case.
+// Library rotorship_protocol_case (built where rotorship_case exists).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "coupling/case/case_file.hpp"
+#include "coupling/protocol/case_hash.hpp"
+#include "coupling/protocol/participant.hpp"
+
+namespace rotorship::protocol {
+
+/// peer_timeout and coupling_step from the case (SI already), restart_step as given.
+ParticipantOptions participant_options_from_case(const casefile::CaseFile& case_file, std::int64_t restart_step = 0);
+
+
+}  // namespace rotorship::protocol
