@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "gmsh_reader.hpp"
 #include "gmsh_writer.hpp"
@@ -99,6 +101,30 @@ TetMesh cached_mesh(const MeshGenSpec& spec, const std::filesystem::path& cache_
 TetMesh load_case_mesh(const casefile::CaseFile& c, const std::filesystem::path& cache_dir, MeshSource* source,
                        int threads) {
   if (case_reads_mesh_file(c)) {
+    // A mesh file and generation settings together: one of them would be ignored.
+    std::vector<std::string> conflicting;
+    for (const char* key : {"cfd.mesh.cell_size", "cfd.mesh.target_cells"})
+      if (c.has(key)) conflicting.push_back(key);
+    if (!c.items("cfd.mesh.refinement").empty()) conflicting.push_back("cfd.mesh.refinement");
+    if (!conflicting.empty()) {
+      std::vector<casefile::CaseProblem> problems;
+      for (const auto& key : conflicting) {
+        casefile::CaseProblem p;
+        p.file = c.path().string();
+        const std::string where = c.where(key);
+        const auto colon = where.find(':', p.file.size());
+        if (colon != std::string::npos) {
+          try {
+            p.line = std::stoi(where.substr(colon + 1));
+          } catch (...) {
+          }
+        }
+        p.key = key;
+        p.message = "is a mesh generation setting, but cfd.mesh.file names a mesh to read: remove one of them";
+        problems.push_back(std::move(p));
+      }
+      throw casefile::CaseError(std::move(problems));
+    }
     std::filesystem::path file = c.text("cfd.mesh.file");
     if (file.is_relative()) file = c.path().parent_path() / file;
     if (!std::filesystem::exists(file))

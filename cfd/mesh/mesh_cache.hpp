@@ -33,7 +33,9 @@ struct MeshSource {
 TetMesh cached_mesh(const MeshGenSpec& spec, const std::filesystem::path& cache_dir, MeshSource* source = nullptr);
 
 /// The case's mesh: cfd.mesh.file (relative to the case file) if given, else
-/// cached_mesh(mesh_spec_from_case(c) with `threads`, cache_dir).
+/// cached_mesh(mesh_spec_from_case(c) with `threads`, cache_dir). A mesh file
+/// together with cell_size, target_cells or refinement is a casefile::CaseError.
+/// Call it on one rank: generation and the cache are not for concurrent use.
 TetMesh load_case_mesh(const casefile::CaseFile& c, const std::filesystem::path& cache_dir,
                        MeshSource* source = nullptr, int threads = 1);
 

@@ -158,4 +158,11 @@ TEST_CASE("cfd_mesh: load_case_mesh reads cfd.mesh.file relative to the case fil
   rm::test::write_text(dir / "sub" / "case2.yaml", "case:\n  name: f\ncoupling:\n  duration: 1 s\ncfd:\n  mesh:\n    file: nothere.msh\n");
   const cf::CaseFile c2 = cf::CaseFile::load(dir / "sub" / "case2.yaml", s);
   CHECK_THROWS_WITH(rm::load_case_mesh(c2, dir / "cache"), Catch::Contains("case2.yaml:7") && Catch::Contains("nothere.msh' does not exist"));
+
+  rm::test::write_text(dir / "sub" / "case3.yaml",
+                       "case:\n  name: f\ncoupling:\n  duration: 1 s\ncfd:\n  mesh:\n    file: given.msh\n    cell_size: 3 m\n");
+  const cf::CaseFile c3 = cf::CaseFile::load(dir / "sub" / "case3.yaml", s);
+  CHECK_THROWS_WITH(rm::load_case_mesh(c3, dir / "cache"),
+                    Catch::Contains("case3.yaml:8") && Catch::Contains("cfd.mesh.cell_size") &&
+                        Catch::Contains("cfd.mesh.file names a mesh to read: remove one of them"));
 }
