@@ -224,6 +224,10 @@ TEST_CASE("cfd_mesh: read_gmsh errors name the file, the line or byte, and what 
     const auto p = file("hex.msh", replaced(hand_msh41, "3 1 4 2\n", "3 1 5 2\n"));
     CHECK_THAT(read_error(p), Catch::Contains("only tetrahedral meshes (type 4) are supported"));
   }
+  SECTION("a surface in two physical groups") {
+    const auto p = file("two.msh", replaced(hand_msh41, "1 0 0 0 1 1 1 1 1 0", "1 0 0 0 1 1 1 2 1 2 0"));
+    CHECK_THAT(read_error(p), Catch::Contains("two.msh:39: surface 1 belongs to 2 physical groups"));
+  }
   SECTION("malformed number") {
     const auto p = file("num.msh", replaced(hand_msh41, "1 0 0\n0 1 0", "1 0 x\n0 1 0"));
     CHECK_THAT(read_error(p), Catch::Contains("num.msh:27: expected a node z, found 'x'"));
