@@ -5,7 +5,8 @@
 //
 // Test-only fault injection: --fault truncate|crc|garbage-flag --fault-step K
 // makes this side write a damaged data file (or a garbage flag) at step K,
-// then wait for the peer to notice and stop.
+// then wait for the peer to notice and stop; --fault terminate lets an
+// exception escape a thread at step K (std::terminate, then abort).
 
 #include <chrono>
 #include <cstdio>
@@ -28,9 +29,16 @@ namespace rp = rotorship::protocol;
 namespace {
 
 struct Fault {
-  std::string kind;  // "", "truncate", "crc", "garbage-flag"
+  std::string kind;  // "", "truncate", "crc", "garbage-flag", "terminate"
   std::int64_t step = -2;
+  bool writes_file() const { return !kind.empty() && kind != "terminate"; }
 };
+
+// An exception that nobody catches: std::terminate runs (and writes exit.<side>).
+void terminate_at(const Fault& fault, std::int64_t n) {
+  if (fault.kind != "terminate" || n != fault.step) return;
+  std::thread([] { throw std::runtime_error("injected uncaught exception"); }).join();
+}
 
 // Writes `bytes` as data file `name` and announces it at `step`, damaged as `fault` says.
 void write_faulty(const rp::Participant& p, const std::string& name, std::string bytes, std::int64_t step,
@@ -69,7 +77,8 @@ int run_flightsim(rp::Participant& p, std::int64_t steps, std::uint64_t seed, bo
   if (trim) p.send_trim(rp::payload::make_loads(seed, -1));
   for (std::int64_t n = 0; n < steps; ++n) {
     const rp::LoadsMessage loads = rp::payload::make_loads(seed, n);
-    if (!fault.kind.empty() && n == fault.step) {
+    terminate_at(fault, n);
+    if (fault.writes_file() && n == fault.step) {
       if (n == 0 && trim) {  // let the CFD take the trim message first
         rp::Backoff b;
         for (;;) {
@@ -93,7 +102,8 @@ int run_cfd(rp::Participant& p, std::int64_t steps, std::uint64_t seed, bool tri
   for (std::int64_t n = 0; n < steps; ++n) {
     check(rp::payload::compare_loads(p.receive_loads(n), seed, n));
     const rp::VelocitiesMessage v = rp::payload::make_velocities(seed, n);
-    if (!fault.kind.empty() && n == fault.step) {
+    terminate_at(fault, n);
+    if (fault.writes_file() && n == fault.step) {
       write_faulty(p, "velocities.dat", rp::encode_velocities(v, p.session().run), n, fault);
       return wait_for_peer_exit(p, peer_timeout + 5.0);
     }
@@ -123,7 +133,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "payload seed (both sides must use the same)")->capture_default_str();
   app.add_flag("--no-trim", no_trim, "skip the trim phase (flag 2)");
   app.add_option("--fault", fault.kind, "test only: damage this side's file at --fault-step")
-      ->check(CLI::IsMember({"truncate", "crc", "garbage-flag"}));
+      ->check(CLI::IsMember({"truncate", "crc", "garbage-flag", "terminate"}));
   app.add_option("--fault-step", fault.step, "test only: the step --fault applies to");
   CLI11_PARSE(app, argc, argv);
 

@@ -348,3 +348,18 @@ TEST_CASE("garbage in a flag file is a clear error", "[process][corrupt]") {
         "flightsim.flag: cannot parse flag 'ready, I think? step seventeen': first token is not 0, 1 or 2");
   fault("cfd", "garbage-flag", "cfd.flag: cannot parse flag 'ready, I think? step seventeen'");
 }
+
+TEST_CASE("an uncaught exception in the CFD: std::terminate writes exit.cfd and the flight sim reports it", "[process][kill]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "exchange";
+  create_session_cli(dir, tmp.path());
+  Child cfd(peer("cfd", dir, 100, {"--fault", "terminate", "--fault-step", "23"}), tmp.path() / "cfd");
+  Child fs_(peer("flightsim", dir, 100), tmp.path() / "flightsim");
+  CHECK(cfd.wait(20) == 128 + SIGABRT);
+  CHECK(fs_.wait(10) == 1);
+  INFO("flightsim stderr: " << fs_.err());
+  CHECK_THAT(slurp(dir / "exit.cfd"), Contains("status=error") && Contains("reason=std::terminate: injected uncaught exception"));
+  CHECK_THAT(fs_.err(), Contains("peer cfd") && Contains("stopped with status error at step 23") &&
+                            Contains("std::terminate: injected uncaught exception") &&
+                            Contains("flightsim waits for velocities.dat step 23"));
+}
