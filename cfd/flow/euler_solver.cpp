@@ -104,23 +104,26 @@ void EulerSolver::gradients(std::int32_t first, std::int32_t last) {
       g[3 * v + 2] = gz;
     }
     if (limit) {
-      const Vec3* off[4];
-      for (int k = 0; k < 4; ++k) off[k] = &m_mesh.slot_offset(c, k);
+      // phi = min over faces of Venkatakrishnan's function; for a fixed
+      // bound it only falls as |d2| grows, so the largest increase and the
+      // largest decrease of the reconstruction are the only faces to test.
+      const auto& off = m_mesh.slot_dx[c];
       for (int v = 0; v < 5; ++v) {
         double wmin = wc[v], wmax = wc[v];
         for (int k = 0; k < 4; ++k) {
           wmin = std::min(wmin, (*wk[k])[v]);
           wmax = std::max(wmax, (*wk[k])[v]);
         }
+        double up = 0.0, down = 0.0;
+        for (int k = 0; k < 4; ++k) {
+          const double d2 = g[3 * v] * off[3 * k] + g[3 * v + 1] * off[3 * k + 1] + g[3 * v + 2] * off[3 * k + 2];
+          up = std::max(up, d2);
+          down = std::min(down, d2);
+        }
         const double eps2 = m_eps2_factor[c] * ref2[v];
         double phi = 1.0;
-        for (int k = 0; k < 4; ++k) {
-          const double d2 = g[3 * v] * (*off[k])[0] + g[3 * v + 1] * (*off[k])[1] + g[3 * v + 2] * (*off[k])[2];
-          if (d2 > 0.0)
-            phi = std::min(phi, venkat(wmax - wc[v], d2, eps2));
-          else if (d2 < 0.0)
-            phi = std::min(phi, venkat(wmin - wc[v], d2, eps2));
-        }
+        if (up > 0.0) phi = std::min(phi, venkat(wmax - wc[v], up, eps2));
+        if (down < 0.0) phi = std::min(phi, venkat(wmin - wc[v], down, eps2));
         g[3 * v] *= phi;
         g[3 * v + 1] *= phi;
         g[3 * v + 2] *= phi;

@@ -65,7 +65,7 @@ FaceGeom face_geometry(const std::vector<mesh::Point>& nodes, const std::vector<
 
 std::size_t FvMesh::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(cell_gid) + b(centroid) + b(volume) + b(neighbour) + b(face_code) + b(lsq_weight) + b(cell_nodes) +
+  return b(cell_gid) + b(centroid) + b(volume) + b(neighbour) + b(face_code) + b(lsq_weight) + b(slot_dx) + b(cell_nodes) +
          b(face_left) + b(face_right) + b(face_normal) + b(face_area) + b(face_dl) + b(face_dr) + b(bface_cell) +
          b(bface_normal) + b(bface_area) + b(bface_centre) + b(bface_dl) + b(nodes) + b(node_gid) + halo.bytes();
 }
@@ -353,6 +353,13 @@ FvMesh build_fv_mesh(const parallel::LocalMesh& lm, const parallel::Communicator
       for (int i = 0; i < 3; ++i)
         m.lsq_weight[c][3 * k + i] = inv[i][0] * d[k][0] + inv[i][1] * d[k][1] + inv[i][2] * d[k][2];
   }
+
+  m.slot_dx.resize(n_own);
+  for (std::int32_t c = 0; c < n_own; ++c)
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& o = m.slot_offset(c, k);
+      for (int d = 0; d < 3; ++d) m.slot_dx[c][3 * k + d] = o[d];
+    }
 
   // Halo pattern.
   std::map<int, parallel::HaloExchange::Neighbour> nbrs;

@@ -45,6 +45,7 @@ struct FvMesh {
   std::vector<std::array<std::int32_t, 4>> neighbour;  ///< local cell, or -(b+1) for boundary face b
   std::vector<std::array<std::int32_t, 4>> face_code;
   std::vector<std::array<double, 12>> lsq_weight;  ///< grad = sum_k w_k (W_k - W_c), 3 per slot
+  std::vector<std::array<double, 12>> slot_dx;     ///< x_f - x_c of each slot's face (limiter), 3 per slot
   std::vector<std::array<std::int32_t, 4>> cell_nodes;  ///< local node indices, for output and location
 
   std::int32_t n_faces = 0, n_inner_faces = 0;
