@@ -15,6 +15,7 @@ add_library(rotorship_flightsim_model STATIC
   model/simulation.cpp
   pilot/pilot_model.cpp
   io/history_writer.cpp
+  io/loads_message.cpp
 )
 target_include_directories(rotorship_flightsim_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorship_flightsim_model PUBLIC Eigen3::Eigen yaml-cpp rotorship_units)
@@ -23,6 +24,10 @@ target_compile_definitions(rotorship_flightsim_model PRIVATE ROTORSHIP_SOURCE_DI
 # the case-file reading needs coupling/case (rotorship_case)
 add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp)
 target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case)
+if(TARGET rotorship_protocol)
+  target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_protocol)
+  target_compile_definitions(rotorship_flightsim_io PUBLIC ROTORSHIP_HAVE_PROTOCOL=1)
+endif()
 
 foreach(sub app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

@@ -16,6 +16,11 @@
 #include "flightsim/io/history_writer.hpp"
 #include "flightsim/model/simulation.hpp"
 #include "flightsim/trim/trim.hpp"
+#include "flightsim/io/loads_message.hpp"
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+#include "coupling/protocol/participant.hpp"
+#endif
+#include <memory>
 
 namespace fs = rotorship::flightsim;
 namespace un = rotorship::units;
@@ -39,8 +44,10 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out_dir);
     if (c.mode == "one-way")
       throw std::runtime_error("mode one-way: the airwake database reader (coupling/airwake, target rotorship_airwake) is not in this build yet; run --mode none");
+#ifndef ROTORSHIP_HAVE_PROTOCOL
     if (c.mode == "two-way")
-      throw std::runtime_error("mode two-way: the coupling hookup of rotorship-flightsim is not implemented yet (flightsim/README.md); run --mode none");
+      throw std::runtime_error("mode two-way: this build has no coupling/protocol (target rotorship_protocol)");
+#endif
 
     const auto data = fs::load_uh60a_data(c.aircraft_data.empty() ? fs::default_uh60a_directory()
                                                                     : std::filesystem::path(c.aircraft_data));
@@ -80,6 +87,22 @@ int main(int argc, char** argv) {
       std::printf("\n  linear model: %s\n", (std::filesystem::path(out_dir) / "linear_model.txt").c_str());
     }
 
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+    namespace rp = rotorship::protocol;
+    std::unique_ptr<rp::Participant> peer;
+    fs::ExchangedVelocities exchanged;
+    if (c.mode == "two-way") {
+      const std::filesystem::path dir =
+          c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
+      rp::ParticipantOptions po;
+      po.peer_timeout = c.peer_timeout;
+      po.case_hash = cf.content_hash();
+      po.coupling_step = c.step;
+      std::printf("two-way: joining the exchange in %s\n", dir.c_str());
+      peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
+      peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
+    }
+#endif
     fs::Simulation sim(model, &wind, trim.state, c.step, c.substeps);
     fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
     fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
@@ -95,7 +118,16 @@ int main(int argc, char** argv) {
                            x.segment<3>(fs::idx::rate), c.step);
       if (n % every == 0) hist.write(sim.time(), x, u, sim.outputs(u));
       if (n == n_steps) break;
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+      if (peer) peer->send_loads(fs::make_loads_message(model, x, u, n == 0 ? static_cast<const fs::AirVelocityField*>(&wind) : &exchanged, sim.time(), n, c.step));
+#endif
       sim.step(u);
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+      if (peer) {
+        exchanged.set(fs::to_vectors(peer->receive_velocities(n)));
+        sim.set_field(&exchanged);  // from step 1 on: the CFD's velocities, one step behind (the paper's staggering)
+      }
+#endif
       const auto now = std::chrono::steady_clock::now();
       if (now - last_print > std::chrono::seconds(1) || n + 1 == n_steps) {
         const double wall = std::chrono::duration<double>(now - wall0).count();
@@ -107,6 +139,9 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "\n");
     hist.close();
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+    if (peer) peer->finish(rp::ExitStatus::ok, "flight simulation finished");
+#endif
     std::printf("history: %s\n", (std::filesystem::path(out_dir) / "history.csv").c_str());
     if (!no_plot) {
       const std::string script = std::string(ROTORSHIP_SOURCE_DIR) + "/flightsim/io/plot_history.py";

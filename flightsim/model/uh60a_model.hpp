@@ -71,6 +71,8 @@ class Uh60aModel {
   const Mat3& body_to_shaft() const { return m_body_to_shaft; }
   const Vec3& hub_from_cg() const { return m_hub; }
   const Vec3& tail_rotor_from_cg() const { return m_tr; }
+  /// The main rotor's outputs of the last derivative() call (segment loads for the coupling).
+  const MainRotorOutputs& last_rotor_outputs() const { return m_rotor_out; }
 
  private:
   Uh60aData m_data;
