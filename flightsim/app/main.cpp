@@ -21,6 +21,9 @@
 #include "coupling/protocol/participant.hpp"
 #endif
 #include <memory>
+#ifdef ROTORSHIP_HAVE_AIRWAKE
+#include "flightsim/gust/airwake_field.hpp"
+#endif
 
 namespace fs = rotorship::flightsim;
 namespace un = rotorship::units;
@@ -42,8 +45,10 @@ int main(int argc, char** argv) {
     if (!mode.empty()) c.mode = mode;
     if (out_dir.empty()) out_dir = "out/" + c.name;
     std::filesystem::create_directories(out_dir);
+#ifndef ROTORSHIP_HAVE_AIRWAKE
     if (c.mode == "one-way")
-      throw std::runtime_error("mode one-way: the airwake database reader (coupling/airwake, target rotorship_airwake) is not in this build yet; run --mode none");
+      throw std::runtime_error("mode one-way: this build has no airwake database reader (target rotorship_airwake)");
+#endif
 #ifndef ROTORSHIP_HAVE_PROTOCOL
     if (c.mode == "two-way")
       throw std::runtime_error("mode two-way: this build has no coupling/protocol (target rotorship_protocol)");
@@ -103,7 +108,20 @@ int main(int argc, char** argv) {
       peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
     }
 #endif
-    fs::Simulation sim(model, &wind, trim.state, c.step, c.substeps);
+    const fs::AirVelocityField* flight_field = &wind;
+#ifdef ROTORSHIP_HAVE_AIRWAKE
+    std::unique_ptr<fs::AirwakeField> airwake;
+    if (c.mode == "one-way") {
+      if (c.airwake_database.empty())
+        throw std::runtime_error(cf.where("coupling.airwake_database") + ": mode one-way needs coupling.airwake_database");
+      std::filesystem::path db = c.airwake_database;
+      if (db.is_relative() && !std::filesystem::exists(db)) db = cf.path().parent_path() / db;
+      airwake = std::make_unique<fs::AirwakeField>(fs::AirwakeField::open(db, false));
+      flight_field = airwake.get();
+      std::printf("one-way: %s (trimmed in the steady wind)\n", airwake->describe().c_str());
+    }
+#endif
+    fs::Simulation sim(model, flight_field, trim.state, c.step, c.substeps);
     fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
     fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
     const long n_steps = std::lround(c.duration / c.step);
