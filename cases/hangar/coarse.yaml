@@ -31,11 +31,11 @@ cfd:
       y: [-120 ft, 0 ft]       # 120 ft East-West
       height: 40 ft
   mesh:
-    cell_size: 16 m
+    cell_size: 20 m
     refinement:
       - center: [0 m, 10 m, -8 m]      # the hangar, its near wake and both hover points
         half_size: [40 m, 50 m, 12 m]
-        cell_size: 3.5 m
+        cell_size: 5 m
   boundaries:
     - {group: ground, type: slip-wall}
     - {group: hangar, type: slip-wall}
