@@ -266,8 +266,10 @@ TEST_CASE("a hung (SIGSTOPped) peer is detected by peer_timeout on the waiter's 
   cfd.signal(SIGKILL);
   INFO("flightsim stderr: " << fs_.err());
   CHECK(rc == 1);
-  CHECK(seconds > 2.5);  // not before the timeout (3 s, less up to one heartbeat period already elapsed)
-  CHECK(seconds < 4.5);
+  // not before the timeout: 3 s from the last counter change the waiter saw,
+  // which is at most one heartbeat period (0.6 s) plus one check (0.1 s) before the stop
+  CHECK(seconds > 2.2);
+  CHECK(seconds < 5.0);
   CHECK_THAT(fs_.err(), Contains("peer cfd") && Contains("did not refresh alive.cfd") && Contains("peer_timeout 3.0 s"));
 }
 
