@@ -64,3 +64,11 @@ cfd:
       - {name: hover_100ft, position: [0 m, 100 ft, -35 ft]}
       - {name: hover_50ft, position: [0 m, 50 ft, -22 ft]}
       - {name: upstream, position: [0 m, -100 m, -20 m]}
+  airwake_database:           # the one-way database for rotorship-flightsim (coupling.mode: one-way)
+    lower: [-20 m, 0 m, -25 m] # around both hover points, ground to 25 m up
+    upper: [20 m, 50 m, -1 m]
+    nx: 41
+    ny: 51
+    nz: 25
+    interval: 0.01 s
+    file: airwake.rsaw

@@ -10,4 +10,8 @@ if(TARGET rotorship_case)
 
   add_executable(rotorship-cfd main.cpp)
   target_link_libraries(rotorship-cfd PRIVATE rotorship_cfd_app CLI11::CLI11)
+  if(TARGET rotorship_airwake)
+    target_link_libraries(rotorship-cfd PRIVATE rotorship_airwake)
+    target_compile_definitions(rotorship-cfd PRIVATE ROTORSHIP_HAVE_AIRWAKE)
+  endif()
 endif()

@@ -63,7 +63,7 @@ void declare_cfd_keys(casefile::Schema& s) {
   s.integer("cfd.airwake_database.ny", "lattice points along y").defaults("21").at_least(2);
   s.integer("cfd.airwake_database.nz", "lattice points along z").defaults("11").at_least(2);
   s.quantity("cfd.airwake_database.interval", Dimension::time, "sampling interval").defaults("0.05 s").positive();
-  s.text("cfd.airwake_database.file", "output file (relative to --out)").defaults("airwake.db");
+  s.text("cfd.airwake_database.file", "output file (relative to --out)").defaults("airwake.rsaw");
 
   mesh::declare_cfd_mesh_keys(s);
 #ifdef ROTORSHIP_HAVE_ROTOR_SOURCES

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <string>
 
 #include "cfd/app/case_setup.hpp"
@@ -28,6 +30,9 @@
 #include "coupling/case/case_file.hpp"
 #ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
 #include "cfd/source/rotor_sources.hpp"
+#endif
+#ifdef ROTORSHIP_HAVE_AIRWAKE
+#include "coupling/airwake/airwake_writer.hpp"
 #endif
 
 namespace fs = std::filesystem;
@@ -162,14 +167,47 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     }
   };
 
+  // The one-way airwake database: the lattice sampled every interval; steps
+  // are shortened to land on the frame times (the database's frames are evenly spaced).
+  double t_frame = std::numeric_limits<double>::infinity();
+  std::vector<flow::Vec3> lattice_points;
+#ifdef ROTORSHIP_HAVE_AIRWAKE
+  std::unique_ptr<airwake::AirwakeWriter> airwake_writer;
+  if (setup.airwake) {
+    const app::AirwakeLattice& l = *setup.airwake;
+    airwake::Lattice lat;
+    lat.origin = l.lower;
+    lat.count = {l.nx, l.ny, l.nz};
+    for (int d = 0; d < 3; ++d) lat.spacing[d] = (l.upper[d] - l.lower[d]) / (lat.count[d] - 1);
+    for (std::int64_t k = 0; k < lat.count[2]; ++k)
+      for (std::int64_t j = 0; j < lat.count[1]; ++j)
+        for (std::int64_t i = 0; i < lat.count[0]; ++i) lattice_points.push_back(lat.point(i, j, k));
+    if (comm.is_root()) airwake_writer = std::make_unique<airwake::AirwakeWriter>(out / l.file, lat, l.interval);
+    t_frame = solver.time();
+  }
+  auto airwake_frame = [&] {
+    if (lattice_points.empty() || solver.time() < t_frame * (1.0 - 1e-12)) return;
+    solver.refresh_derived();
+    const auto u = sampler.velocity(solver, lattice_points, sample::PointSampler::Outside::error,
+                                    "cfd.airwake_database lattice point");
+    if (airwake_writer) airwake_writer->append_frame(t_frame, u);
+    t_frame += setup.airwake->interval;
+  };
+#else
+  if (setup.airwake)
+    throw std::runtime_error("cfd.airwake_database: this rotorship-cfd was built without coupling/airwake");
+  auto airwake_frame = [] {};
+#endif
+
   outputs(false);
+  airwake_frame();
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = solver.step_count();
   const double time0 = solver.time();
   while (solver.time() < setup.end_time * (1.0 - 1e-12) && (max_steps < 0 || solver.step_count() - step0 < max_steps)) {
     flow::StepInfo info;
     try {
-      info = solver.step(setup.end_time - solver.time());
+      info = solver.step(std::min(setup.end_time, t_frame) - solver.time());
     } catch (const flow::PositivityError& e) {
       solver.restore_previous_step();
       io::write_checkpoint(solver, out / "checkpoint_failure");
@@ -194,6 +232,7 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
       std::fflush(stdout);
     }
     outputs(false);
+    airwake_frame();
     if (solver.time() >= t_ckpt * (1.0 - 1e-12)) {
       io::write_checkpoint(solver, out / "checkpoint");
       t_ckpt = next_time(solver.time(), o.checkpoint_interval);
@@ -201,6 +240,13 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   }
   io::write_checkpoint(solver, out / "checkpoint");
   outputs(true);
+#ifdef ROTORSHIP_HAVE_AIRWAKE
+  if (airwake_writer && airwake_writer->frame_count() > 0) {
+    airwake_writer->close();
+    std::printf("airwake database: %lld frames in %s\n", static_cast<long long>(airwake_writer->frame_count()),
+                (out / setup.airwake->file).string().c_str());
+  }
+#endif
   if (comm.is_root()) std::printf("done: step %lld, t %.6f s\n", static_cast<long long>(solver.step_count()), solver.time());
   return 0;
 }

@@ -57,3 +57,11 @@ cfd:
       - {name: hover_100ft, position: [0 m, 100 ft, -35 ft]}
       - {name: hover_50ft, position: [0 m, 50 ft, -22 ft]}
       - {name: upstream, position: [0 m, -100 m, -20 m]}
+  airwake_database:
+    lower: [-20 m, 5 m, -20 m]
+    upper: [20 m, 45 m, -2 m]
+    nx: 9
+    ny: 9
+    nz: 4
+    interval: 0.05 s
+    file: airwake.rsaw

@@ -10,8 +10,9 @@ exe=$1 case=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
 "${mpi[@]}" -n 2 "$exe" "$case" --standalone --out "$work/run" > "$work/run.log" 2>&1 || { cat "$work/run.log"; exit 1; }
+grep -q "^airwake database: 7 frames" "$work/run.log" || { echo "expected 7 airwake frames (0 to 0.3 s)"; cat "$work/run.log"; exit 1; }
 grep -q "^step 10 " "$work/run.log" || { echo "no progress line"; cat "$work/run.log"; exit 1; }
-for f in run/snapshots/flow.pvd run/probes.csv run/checkpoint/rank_0.bin run/checkpoint/rank_1.bin; do
+for f in run/airwake.rsaw run/snapshots/flow.pvd run/probes.csv run/checkpoint/rank_0.bin run/checkpoint/rank_1.bin; do
   [ -s "$work/$f" ] || { echo "missing $f"; exit 1; }
 done
 ls "$work"/run/snapshots/*.pvtu > /dev/null
