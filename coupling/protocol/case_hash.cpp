@@ -1,19 +1,28 @@
 #include "coupling/protocol/case_hash.hpp"
 
+#include <cstdint>
 #include <cstdio>
 
 #include "coupling/protocol/atomic_file.hpp"
-#include "coupling/protocol/crc32.hpp"
 #include "coupling/protocol/errors.hpp"
 
 namespace rotorship::protocol {
 
+std::string fnv1a64_hex(std::string_view bytes) {
+  std::uint64_t h = 1469598103934665603ull;  // the project's basis (case_hash.hpp)
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 std::string case_file_hash(const std::filesystem::path& file) {
   const auto bytes = read_file_if_exists(file);
   if (!bytes) throw ProtocolError(file.string() + ": case file not found (needed for its hash)");
-  char text[64];
-  std::snprintf(text, sizeof text, "crc32:%08x:%zu", crc32(*bytes), bytes->size());
-  return text;
+  return fnv1a64_hex(*bytes);
 }
 
 }  // namespace rotorship::protocol

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   create->add_option("--step", spec.coupling_step, "coupling step, s (the flight simulation's step)")->required();
   std::string case_file;
   auto* hash = create->add_option("--case-hash", spec.case_hash, "hash of the case file both programs read");
-  auto* file = create->add_option("--case-file", case_file, "the case file, hashed as protocol::case_file_hash does");
+  auto* file = create->add_option("--case-file", case_file, "the case file, hashed as protocol::case_file_hash (FNV-1a 64, = CaseFile::content_hash)");
   hash->excludes(file);
   create->add_option("--parent", spec.parent_run, "run id this run restarts from");
   create->add_option("--restart-step", spec.restart_step, "first coupling step of this run (restart)");

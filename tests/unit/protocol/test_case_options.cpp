@@ -21,14 +21,18 @@ TEST_CASE("protocol: participant options come from coupling.peer_timeout and cou
   CHECK(o.restart_step == 300);
 }
 
-TEST_CASE("protocol: the case hash changes with one byte of the case file", "[protocol]") {
+TEST_CASE("protocol: the case hash equals CaseFile::content_hash and changes with one byte", "[protocol]") {
+  // the project's basis 1469598103934665603 = 0x14650fb0739d0383: the empty input hashes to it
+  CHECK(protocol::fnv1a64_hex("") == "14650fb0739d0383");
   protocol::test::TempDir dir;
-  protocol::write_file_atomic(dir.path(), "a.yaml", "case: {name: t}\n");
-  protocol::write_file_atomic(dir.path(), "b.yaml", "case: {name: u}\n");
+  const std::string text = "case: {name: t}\ncoupling: {duration: 1 s}\n";
+  protocol::write_file_atomic(dir.path(), "a.yaml", text);
+  protocol::write_file_atomic(dir.path(), "b.yaml", "case: {name: u}\ncoupling: {duration: 1 s}\n");
   const std::string a = protocol::case_file_hash(dir.path() / "a.yaml");
-  CHECK(a.starts_with("crc32:"));
-  CHECK(a.ends_with(":16"));
-  CHECK(a == protocol::case_file_hash(dir.path() / "a.yaml"));
+  CHECK(a.size() == 16);
   CHECK(a != protocol::case_file_hash(dir.path() / "b.yaml"));
+  casefile::Schema schema;
+  casefile::declare_common_keys(schema);
+  CHECK(casefile::CaseFile::load(dir.path() / "a.yaml", schema).content_hash() == a);
   CHECK_THROWS_WITH(protocol::case_file_hash(dir.path() / "none.yaml"), Contains("none.yaml: case file not found"));
 }
