@@ -7,13 +7,14 @@
 //   cfd.end_time               time, optional: simulated time to reach (default coupling.duration)
 //   cfd.scheme.order           1 or 2 (default 2)
 //   cfd.scheme.limiter         Venkatakrishnan limiter on/off (default true)
-//   cfd.scheme.limiter_k       its K (default 5), h measured in L = (domain volume)^(1/3)
+//   cfd.scheme.limiter_k       its K (default 5): eps^2 = K^3 V_c / L^3 ref^2, L = (domain volume)^(1/3)
 //   cfd.scheme.mach_cutoff     AUSM+-up cut-off Mach number (default: wind.speed / a, at least 0.01)
 //   cfd.boundaries[]           group, type (slip-wall | far-field | inflow | outflow), pressure (outflow)
 //   cfd.output.*               progress_every, snapshot_interval, slice_interval, probe_interval,
 //                              checkpoint_interval, slices[] (name, origin, u_axis, v_axis, nu, nv),
 //                              probes[] (name, position)
-//   cfd.airwake_database.*     lattice lower, upper, nx, ny, nz, interval, file (one-way database)
+//   cfd.airwake_database.*     lattice lower, upper, nx, ny, nz, interval, file (default airwake.rsaw,
+//                              relative to --out): the one-way database (coupling/airwake/FORMAT.md)
 
 #include "coupling/case/case_schema.hpp"
 

@@ -270,6 +270,8 @@ StepInfo EulerSolver::step(double dt_limit) {
   using time::SspRk3;
   const std::int32_t n = m_mesh.n_owned;
   m_u0 = m_u;
+  m_time0 = m_time;
+  m_step0 = m_step;
   StepInfo info;
   double dt = m_params.fixed_dt;
   for (int s = 0; s < SspRk3::stages; ++s) {
@@ -340,8 +342,9 @@ void EulerSolver::check_positivity() {
 }
 
 void EulerSolver::restore_previous_step() {
-  // The step that failed advanced the clock; the state of its start is m_u0.
   m_u = m_u0;
+  m_time = m_time0;
+  m_step = m_step0;
 }
 
 void EulerSolver::refresh_derived() {

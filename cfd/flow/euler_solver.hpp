@@ -66,7 +66,8 @@ class EulerSolver {
   std::span<const std::unique_ptr<source::MomentumSource>> sources() const { return m_sources; }
 
   /// One SSP-RK3 step of dt = min(fixed or CFL step, dt_limit). Collective.
-  /// Throws PositivityError (see restore_previous_step()).
+  /// Throws PositivityError; restore_previous_step() then puts back the
+  /// state and clock of the failed step's start.
   StepInfo step(double dt_limit = std::numeric_limits<double>::infinity());
   void restore_previous_step();
 
@@ -126,8 +127,8 @@ class EulerSolver {
   std::vector<double> m_src_density;
   Cons m_outflow_stage{}, m_outflow{};
   Cons m_source_stage{}, m_source{};
-  double m_time = 0.0;
-  std::int64_t m_step = 0;
+  double m_time = 0.0, m_time0 = 0.0;
+  std::int64_t m_step = 0, m_step0 = 0;
 };
 
 }  // namespace rotorship::cfd::flow

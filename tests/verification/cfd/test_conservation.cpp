@@ -147,3 +147,40 @@ TEST_CASE("A uniform force source adds its impulse to momentum and its work to e
   REQUIRE(std::abs(t1[4] - t0[4] - src[4]) / t0[4] < 1e-14);
   REQUIRE(std::abs(t1[4] - t0[4]) / std::abs(src[4]) == Approx(1.0).epsilon(1e-9));
 }
+
+TEST_CASE("A positivity failure names rank, cell, position and state, and restores the step's start",
+          "[cfd][verification]") {
+  const auto& comm = test::self_comm();
+  mesh::BoxMeshSpec spec;
+  spec.nx = spec.ny = spec.nz = 4;
+  const auto tm = mesh::make_box_mesh(spec);
+  flow::SolverParams sp;
+  sp.fixed_dt = 1e-3;  // far above the stable step for a 100 m/s flow on 0.25 m cells at 1e5 Pa
+  auto prob = test::make_problem(
+      tm, sp, [&](const std::string& n) { return std::make_unique<bc::SlipWall>(n, sp.gas); }, comm);
+  auto& s = *prob->solver;
+  s.set_initial(pulse);
+  const std::vector<Cons> u0(s.conserved().begin(), s.conserved().end());
+  bool thrown = false;
+  std::int64_t good_steps = 0;
+  try {
+    for (int i = 0; i < 100; ++i) {
+      s.step();
+      ++good_steps;
+    }
+  } catch (const flow::PositivityError& e) {
+    thrown = true;
+    const std::string m = e.what();
+    INFO(m);
+    REQUIRE(m.find("rank 0, cell ") != std::string::npos);
+    REQUIRE(m.find(") m, rho = ") != std::string::npos);
+    REQUIRE(m.find("p = ") != std::string::npos);
+  }
+  REQUIRE(thrown);
+  s.restore_previous_step();
+  REQUIRE(s.step_count() == good_steps);
+  REQUIRE(s.time() == Approx(good_steps * 1e-3).epsilon(1e-12));
+  for (const auto& u : s.conserved()) REQUIRE(flow::to_primitive(u, sp.gas)[0] > 0.0);
+  if (good_steps == 0)
+    for (std::size_t c = 0; c < u0.size(); ++c) REQUIRE(s.conserved()[c] == u0[c]);
+}
