@@ -9,6 +9,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +44,14 @@ double triad_gbps(const parallel::Communicator& comm, std::size_t n) {
   volatile double sink = a[n / 2];
   (void)sink;
   return 3.0 * 8.0 * static_cast<double>(n) * comm.size() / t[2] / 1e9;
+}
+
+// CPU time of this process (s): on a shared, oversubscribed machine the
+// per-step CPU time tells the code's speed better than the wall clock.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 long rss_kib() {
@@ -102,23 +111,28 @@ int main(int argc, char** argv) {
       });
       solver.step();  // warm-up
       const long rss1 = rss_kib();
-      std::vector<double> t;
+      std::vector<double> t, cpu;
       for (int s = 0; s < steps; ++s) {
         comm.barrier();
-        const double t0 = MPI_Wtime();
+        const double t0 = MPI_Wtime(), c0 = cpu_seconds();
         solver.step();
         t.push_back(MPI_Wtime() - t0);
+        cpu.push_back(cpu_seconds() - c0);
       }
       std::sort(t.begin(), t.end());
+      std::sort(cpu.begin(), cpu.end());
       const double median = t[t.size() / 2];
+      const double cpu_median = comm.max(cpu[cpu.size() / 2]);
       const double cells = static_cast<double>(fvm.global_cells);
       const double bytes = static_cast<double>(comm.sum(static_cast<std::int64_t>(solver.bytes())));
       const double rss = static_cast<double>(comm.sum(static_cast<std::int64_t>(rss1 - rss0))) * 1024.0;
       if (comm.is_root())
         std::printf(
             "cells=%.0f ranks=%d cell_steps_per_s_per_core=%.4g bytes_per_cell=%.0f triad_GBps=%.2f "
-            "(median of %d steps %.4f s; rss_growth_bytes_per_cell=%.0f)\n",
-            cells, comm.size(), cells / median / comm.size(), bytes / cells, triad, steps, median, rss / cells);
+            "(median of %d steps %.4f s wall, %.4f s CPU: %.4g cell-steps per CPU-second per core; "
+            "rss_growth_bytes_per_cell=%.0f)\n",
+            cells, comm.size(), cells / median / comm.size(), bytes / cells, triad, steps, median, cpu_median,
+            cells / cpu_median / comm.size(), rss / cells);
       std::fflush(stdout);
     }
   }
