@@ -258,6 +258,8 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory) {
   r.cl_band = table2(directory, "CLR0BT");
   r.cd_band = table2(directory, "CDR0BT");
   r.cd_increment = p.scalar("rotor_airfoil.drag_increment", "-");
+  if (!r.cl_band.same_grid(r.cd_band))
+    throw std::runtime_error((directory / "tables").string() + ": CLR0BT and CDR0BT must share their (alpha, Mach) grid");
 
   auto& t = d.tail;
   t.station = p.station("tail_rotor.location");

@@ -61,20 +61,19 @@ Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<doubl
                                 " values, has " + std::to_string(m_v.size()));
 }
 
-double Table2D::operator()(double x, double y) const {
+Table2D::Cell Table2D::locate(double x, double y) const {
   x = std::clamp(x, m_x.front(), m_x.back());
   y = std::clamp(y, m_y.front(), m_y.back());
   auto index = [](const std::vector<double>& g, double step, double v) {
     if (step > 0) return std::min(static_cast<std::size_t>((v - g.front()) / step), g.size() - 2);
     return bracket(g, v);
   };
-  const std::size_t i = index(m_x, m_dx, x), j = index(m_y, m_dy, y);
-  const double tx = (x - m_x[i]) / (m_x[i + 1] - m_x[i]);
-  const double ty = (y - m_y[j]) / (m_y[j + 1] - m_y[j]);
-  const std::size_t ny = m_y.size();
-  const double z00 = m_v[i * ny + j], z01 = m_v[i * ny + j + 1];
-  const double z10 = m_v[(i + 1) * ny + j], z11 = m_v[(i + 1) * ny + j + 1];
-  return (1 - tx) * ((1 - ty) * z00 + ty * z01) + tx * ((1 - ty) * z10 + ty * z11);
+  Cell c;
+  c.i = index(m_x, m_dx, x);
+  c.j = index(m_y, m_dy, y);
+  c.tx = (x - m_x[c.i]) / (m_x[c.i + 1] - m_x[c.i]);
+  c.ty = (y - m_y[c.j]) / (m_y[c.j + 1] - m_y[c.j]);
+  return c;
 }
 
 }  // namespace rotorship::flightsim

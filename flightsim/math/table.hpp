@@ -32,8 +32,22 @@ class Table2D {
  public:
   Table2D() = default;
   Table2D(std::vector<double> x, std::vector<double> y, std::vector<double> values, std::string name);
-  double operator()(double x, double y) const;
+  double operator()(double x, double y) const { return at(locate(x, y)); }
   const std::string& name() const { return m_name; }
+
+  /// Where (x, y) falls: cell and fractions; reusable on a table with the same grids.
+  struct Cell {
+    std::size_t i = 0, j = 0;
+    double tx = 0, ty = 0;
+  };
+  Cell locate(double x, double y) const;
+  double at(const Cell& c) const {
+    const std::size_t ny = m_y.size();
+    const double* r0 = &m_v[c.i * ny + c.j];
+    const double* r1 = r0 + ny;
+    return (1 - c.tx) * ((1 - c.ty) * r0[0] + c.ty * r0[1]) + c.tx * ((1 - c.ty) * r1[0] + c.ty * r1[1]);
+  }
+  bool same_grid(const Table2D& o) const { return m_x == o.m_x && m_y == o.m_y; }
 
  private:
   std::vector<double> m_x, m_y, m_v;

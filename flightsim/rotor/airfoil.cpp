@@ -14,8 +14,9 @@ SectionCoefficients section_coefficients(const MainRotorData& r, double alpha, d
   SectionCoefficients c;
   if (std::abs(alpha_deg) <= r.band_limit_deg) {
     const double m = std::clamp(mach, 0.0, 1.0);
-    c.cl = r.cl_band(alpha_deg, m);
-    c.cd = r.cd_band(alpha_deg, m);
+    const Table2D::Cell cell = r.cl_band.locate(alpha_deg, m);  // CL and CD share their grid (checked on load)
+    c.cl = r.cl_band.at(cell);
+    c.cd = r.cd_band.at(cell);
   } else {
     c.cl = r.cl_full(alpha_deg);
     c.cd = r.cd_full(alpha_deg);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flightsim/math/fast_atan2.hpp"
 #include "flightsim/rotor/airfoil.hpp"
 
 namespace rotorship::flightsim {
@@ -78,38 +79,40 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
                               in.theta1s * std::sin(psi + d.swashplate_phase) - std::tan(d.delta3) * bs.flap;
 
     double Qb = 0, Qz = 0;
-    Vec3 f_blade = Vec3::Zero(), m_blade = Vec3::Zero();  // aero about the hub
+    // segment kinematics are affine in s (rho = h + s e_b): v_seg = v0 + s v1
+    const Vec3 v0 = in.hub_velocity + w.cross(h) + h_dot;
+    const Vec3 v1 = w.cross(eb) + eb_dot;
+    const double lam_c = in.lambda1s * sP + in.lambda1c * cP;
+    const double k_air = 0.5 * in.density * d.chord;
+    Vec3 f_blade = Vec3::Zero(), sf_blade = Vec3::Zero();  // sum F, sum s F
     for (int j = 0; j < ns; ++j) {
       const std::size_t idx = static_cast<std::size_t>(k * ns + j);
       const double s = d.segment_radius[j];
-      const Vec3 rho = h + s * eb;  // from the hub
-      out.segment_position[idx] = rho;
-      const Vec3 v_seg = in.hub_velocity + w.cross(rho) + h_dot + s * eb_dot;
+      out.segment_position[idx] = h + s * eb;  // from the hub
       const double r_over_R = (e + s * cb) / R;
-      const double lam = in.lambda0 + r_over_R * (in.lambda1s * sP + in.lambda1c * cP);
-      Vec3 air(0, 0, lam * tip_speed);  // induced flow, downward
-      if (in.external_air_velocity) air += in.external_air_velocity[idx];
-      const Vec3 W = air - v_seg;  // air relative to the segment
+      Vec3 W = -(v0 + s * v1);  // air relative to the segment
+      W.z() += (in.lambda0 + r_over_R * lam_c) * tip_speed;  // induced flow, downward
+      if (in.external_air_velocity) W += in.external_air_velocity[idx];
       const double UT = -W.dot(Et), UP = -W.dot(ebeta);
-      const double U2sq = UT * UT + UP * UP;
-      const double U2 = std::sqrt(U2sq);
+      const double U2 = std::sqrt(UT * UT + UP * UP);
       Vec3 F = Vec3::Zero();
       if (U2 > 1e-9) {
-        const double alpha = theta_root + d.segment_twist[j] - std::atan2(UP, UT);
+        const double alpha = theta_root + d.segment_twist[j] - fast_atan2(UP, UT);
         const SectionCoefficients c = section_coefficients(d, alpha, U2 / in.speed_of_sound);
-        const double k_seg = 0.5 * in.density * d.chord * d.segment_width[j] * U2;
+        const double k_seg = k_air * d.segment_width[j] * U2;
         F = k_seg * (c.cl * (UT * ebeta - UP * Et) + c.cd * W);
       }
       out.segment_force[idx] = F;
-      Qb += s * F.dot(ebeta);
-      Qz += s * F.dot(ezeta);
       f_blade += F;
-      m_blade += rho.cross(F);
-      const double f_up = F.dot(e_up);
+      sf_blade += s * F;
+      const double f_up = -F.z();
       thrust += f_up;
       c1s += f_up * r_over_R * sP;
       c1c += f_up * r_over_R * cP;
     }
+    Qb += sf_blade.dot(ebeta);
+    Qz += sf_blade.dot(ezeta);
+    const Vec3 m_blade = h.cross(f_blade) + eb.cross(sf_blade);  // sum rho x F about the hub
     torque += m_blade.dot(e_up);  // aerodynamic moment about the shaft, + in the sense of rotation is against drag
 
     // lag damper: force along the damper, F = CLAG * stroke rate (parameters.yaml lag_damper)

@@ -86,3 +86,16 @@ TEST_CASE("Bad aircraft data give errors naming file and key", "[flightsim][data
   }
   std::filesystem::remove_all(dir);
 }
+
+#include "flightsim/math/fast_atan2.hpp"
+TEST_CASE("fast_atan2 agrees with std::atan2 to 2e-9 rad in every quadrant", "[flightsim][math]") {
+  double worst = 0;
+  for (int i = -200; i <= 200; ++i)
+    for (int j = -200; j <= 200; ++j) {
+      const double y = i * 0.37, x = j * 0.53;
+      worst = std::max(worst, std::abs(fast_atan2(y, x) - std::atan2(y, x)));
+    }
+  CHECK(worst < 2e-9);
+  CHECK(fast_atan2(0.0, -1.0) == Approx(M_PI).epsilon(1e-15));
+  CHECK(fast_atan2(-1.0, 0.0) == Approx(-M_PI / 2).epsilon(1e-15));
+}
