@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
       if (db.is_relative() && !std::filesystem::exists(db)) db = cf.path().parent_path() / db;
       airwake = std::make_unique<fs::AirwakeField>(fs::AirwakeField::open(db, false));
       flight_field = airwake.get();
-      std::printf("one-way: %s (trimmed in the steady wind)\n", airwake->describe().c_str());
+      std::printf("%s (trimmed in the steady wind)\n", airwake->describe().c_str());
     }
 #endif
     fs::Simulation sim(model, flight_field, trim.state, c.step, c.substeps);

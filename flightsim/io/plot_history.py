@@ -11,6 +11,12 @@ import matplotlib.pyplot as plt
 d = np.genfromtxt(sys.argv[1], delimiter=",", names=True)
 title = sys.argv[3] if len(sys.argv) > 3 else ""
 t = d["time_s"]
+d["heading_deg"] = np.degrees(np.unwrap(np.radians(d["heading_deg"])))  # no jump at 0/360
+# smallest y-span of each panel (the paper's axes span about these), so that
+# round-off does not fill a panel: ft, deg, in, lbf, ratio
+MIN_SPAN = {"north_ft": 10, "east_ft": 10, "altitude_ft": 10, "roll_deg": 6, "pitch_deg": 6, "heading_deg": 6,
+            "lateral_cyclic_in": 1, "longitudinal_cyclic_in": 1, "collective_in": 1.5, "pedals_in": 1,
+            "thrust_lbf": 2000, "inflow_ratio": 0.02}
 rows = [
     ("Fig. 7: position", [("north_ft", "N-S position, ft"), ("east_ft", "E-W position, ft"), ("altitude_ft", "altitude, ft")]),
     ("Fig. 8: attitude", [("roll_deg", "roll, deg"), ("pitch_deg", "pitch, deg"), ("heading_deg", "heading, deg")]),
@@ -26,6 +32,12 @@ for i, (name, cols) in enumerate(rows):
             key, label = cols[j]
             ax.plot(t, d[key], "k-", lw=1)
             ax.set_ylabel(label)
+            lo, hi = float(np.min(d[key])), float(np.max(d[key]))
+            span = MIN_SPAN.get(key, 0.0)
+            if hi - lo < span:
+                mid = 0.5 * (lo + hi)
+                ax.set_ylim(mid - span / 2, mid + span / 2)
+            ax.ticklabel_format(axis="y", useOffset=False)
             ax.grid(True, alpha=0.3)
             if j == 0:
                 ax.set_title(name, loc="left", fontsize=9)

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# One-way coupling end to end: a synthetic airwake with an upward gust must
+# raise the thrust above the trim's and make the pilot lower the collective.
+# usage: run_one_way.sh FLIGHTSIM_EXE MAKE_DB_EXE CASE
+set -euo pipefail
+fsim="$1"; mkdb="$2"; case="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cp "$case" "$work/case.yaml"
+"$mkdb" "$work/airwake.rsaw"
+"$fsim" "$work/case.yaml" --mode one-way --out "$work/out" --no-plot > "$work/fsim.log" 2>&1 || { cat "$work/fsim.log"; exit 1; }
+cat "$work/fsim.log"
+awk -F, 'NR == 2 { t0 = $12; c0 = $10 } NR > 2 { if ($12 > tmax) tmax = $12; if (c0 - $10 > dc) dc = c0 - $10 }
+  END { printf "thrust trim %.0f max %.0f lbf, collective lowered by %.3f in\n", t0, tmax, dc;
+        exit !(NR > 30 && tmax > 1.02 * t0 && dc > 0.01) }' "$work/out/history.csv"
