@@ -22,6 +22,19 @@ coupling:
   mode: none
   duration: 4 s
 cfd:
+  cfl: 0.9
+  boundaries:
+    - {group: ground, type: slip-wall}
+    - {group: north, type: inflow}       # the wind comes from the North
+    - {group: south, type: outflow}
+    - {group: west, type: far-field}
+    - {group: east, type: far-field}
+    - {group: top, type: far-field}
+  output:
+    progress_every: 100
+    snapshot_interval: 0 s
+    slice_interval: 0 s
+    checkpoint_interval: 0 s
   domain:
     x: [-70 m, 50 m]
     y: [-40 m, 40 m]

@@ -17,6 +17,19 @@ coupling:
   mode: none
   duration: 4 s
 cfd:
+  cfl: 0.9
+  boundaries:
+    - {group: ground, type: slip-wall}
+    - {group: north, type: far-field}
+    - {group: south, type: far-field}
+    - {group: west, type: far-field}
+    - {group: east, type: far-field}
+    - {group: top, type: far-field}
+  output:
+    progress_every: 100
+    snapshot_interval: 0 s
+    slice_interval: 0 s
+    checkpoint_interval: 0 s
   domain:
     x: [-42 m, 42 m]
     y: [-42 m, 42 m]

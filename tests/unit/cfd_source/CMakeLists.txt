@@ -9,4 +9,9 @@ if(TARGET rotorship_case)
     SOURCES test_rotor_keys.cpp test_rotor_cases.cpp
     LIBS rotorship_cfd_source rotorship_case rotorship_cfd_mesh
     LABELS unit cfd_source)
+  # With the solver's program library, the cases are checked against its whole schema.
+  if(TARGET rotorship_cfd_app)
+    target_link_libraries(test_cfd_source_keys PRIVATE rotorship_cfd_app)
+    target_compile_definitions(test_cfd_source_keys PRIVATE ROTORSHIP_HAVE_CFD_APP)
+  endif()
 endif()

@@ -7,6 +7,9 @@
 #include <string>
 
 #include "cfd/mesh/mesh_keys.hpp"
+#ifdef ROTORSHIP_HAVE_CFD_APP
+#include "cfd/app/cfd_keys.hpp"
+#endif
 #include "cfd/source/actuator_disk.hpp"
 #include "cfd/source/bemt.hpp"
 #include "cfd/source/rotor_sources.hpp"
@@ -18,7 +21,11 @@ using namespace rotorship::cfd::source;
 
 namespace {
 
+// rotorship-cfd's whole schema where it is built, else the parts these cases use.
 casefile::Schema rotor_case_schema() {
+#ifdef ROTORSHIP_HAVE_CFD_APP
+  return cfd::app::cfd_schema();
+#endif
   casefile::Schema s;
   casefile::declare_common_keys(s);
   cfd::mesh::declare_cfd_mesh_keys(s);
