@@ -8,8 +8,8 @@
 // slipstream, against 2 v.
 //
 // Sizes chosen to run in about 35 s of CPU (20.7k cells, 0.35 s simulated): R = 1 m, V = 20 m/s, v = 5 m/s; the speed
-// of sound lowered to ~120 m/s (p = 10 kPa) so the explicit step is 3x
-// larger, still Mach <= 0.25 (density changes ~3 %, they enter T through rho).
+// of sound lowered to 107 m/s (p = 10 kPa) so the explicit step is 3x
+// larger; Mach <= 0.28 in the wake (density changes <= 4 %, M^2/2).
 #include <catch2/catch.hpp>
 #include <mpi.h>
 
