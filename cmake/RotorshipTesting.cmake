@@ -10,7 +10,10 @@ function(rotorship_add_catch_test name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     ROTORSHIP_SOURCE_DIR="${ROTORSHIP_SOURCE_DIR}")
-  catch_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  # The label list passes through two layers of CMake list expansion in
+  # catch_discover_tests (argument, then -D to the discovery script): escape twice.
+  string(REPLACE ";" "\\\\;" labels "${ARG_LABELS}")
+  catch_discover_tests(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
 # The mpirun line for tests: Open MPI refuses root without both variables,
