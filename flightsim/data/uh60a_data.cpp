@@ -238,6 +238,9 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory) {
   for (double v : p.list("blade_segments.derived.DELSEG", "-")) r.segment_width.push_back(v * r.radius);
   const Table1D twist = yaml_table(p, "blade_twist.radius_grid", "blade_twist.twist", "blade_twist");
   for (double s : r.segment_radius) r.segment_twist.push_back(twist(s / r.radius) * u::deg);
+  // dynamic twist (parameters.yaml dynamic_twist): mode shape at RSEG, filter time constant
+  for (double s : r.segment_radius) r.twist_mode.push_back(0.28 + 0.72 * std::sin(0.5 * M_PI * s / r.radius));
+  r.twist_time_constant = p.scalar("dynamic_twist.filter_time_constant", "s");
   if (r.segment_radius.size() != r.segment_width.size() || r.segment_radius.empty())
     throw std::runtime_error(file.string() + ": blade_segments RSEG and DELSEG differ in length or are empty");
   if (!(r.radius > 0) || !(r.omega > 0) || r.blade_count < 2 || !(r.chord > 0))

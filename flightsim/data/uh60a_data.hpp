@@ -26,6 +26,8 @@ struct MainRotorData {
   std::vector<double> segment_radius;  ///< from the hinge, m (RSEG*R)
   std::vector<double> segment_width;   ///< m (DELSEG*R)
   std::vector<double> segment_twist;   ///< rad, built-in twist at each segment
+  std::vector<double> twist_mode;      ///< dynamic-twist mode shape 0.28 + 0.72 sin(pi RSEG / 2) at each segment
+  double twist_time_constant = 0.05;   ///< s, filter of the mean blade load (TauDT)
   // blade
   double first_mass_moment = 0;  ///< kg*m about the hinge (MBETA)
   double flap_inertia = 0;       ///< kg*m^2 about the hinge (IBETA), also lag

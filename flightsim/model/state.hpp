@@ -1,7 +1,7 @@
 #pragma once
 // The flight model's state vector: 6-DOF body with an attitude quaternion (no
 // gimbal lock), four blades' flap and lag, rotor azimuth, Pitt-Peters inflow and
-// the tail-rotor inflow. SI throughout.
+// the tail-rotor inflow and GENHEL's dynamic-twist load. SI throughout.
 
 #include <Eigen/Dense>
 
@@ -17,9 +17,12 @@ inline constexpr int blades = 13;     ///< per blade: flap, lag, flap rate, lag 
 inline constexpr int azimuth = 29;    ///< blade 1 azimuth, rad
 inline constexpr int inflow = 30;     ///< lambda0, lambda1s, lambda1c
 inline constexpr int tail_inflow = 33;
-inline constexpr int count = 34;
+inline constexpr int twist_load = 34;  ///< filtered mean blade load for the dynamic twist, N
+inline constexpr int count = 35;
 }  // namespace idx
 
 using State = Eigen::Matrix<double, idx::count, 1>;
+/// Rotor states the trim solves for: 4 x (flap, lag, rates), 3 inflow, tail inflow, twist load.
+inline constexpr int kRotorStates = 21;
 
 }  // namespace rotorship::flightsim

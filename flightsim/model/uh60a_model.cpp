@@ -100,6 +100,7 @@ State Uh60aModel::initial_state(const Vec3& position, double roll, double pitch,
   }
   x[idx::inflow] = m_options.pitt_peters ? 0.06 : 0.0;
   x[idx::tail_inflow] = 0.05;
+  x[idx::twist_load] = m_config.gross_mass * m_config.gravity / kBlades;  // trimInit.jl: WEIGHT/NB
   return x;
 }
 
@@ -142,6 +143,11 @@ State Uh60aModel::derivative(double t, const State& x, const StickInputs& u, con
   ri.theta0 = pc.theta0;
   ri.theta1c = pc.theta1c;
   ri.theta1s = pc.theta1s;
+  // GENHEL's dynamic twist (parameters.yaml dynamic_twist): tip twist = KVDT(Veq) x33,
+  // KVDT = clamp(1.4e-4 - 4.4e-6 Veq_kt, -5.2e-4, -3.0e-4) deg/lb, x33 the filtered mean blade load
+  const double veq_twist_kt = v.norm() * units::per_kt * std::sqrt(rho / 1.225);
+  const double kvdt_deg_per_lb = std::clamp(1.4e-4 - 4.4e-6 * veq_twist_kt, -5.2e-4, -3.0e-4);
+  ri.dynamic_twist_tip = kvdt_deg_per_lb * (x[idx::twist_load] / units::lbf) * units::deg;
   ri.lambda0 = pp_on ? x[idx::inflow] : 0.0;
   ri.lambda1s = pp_on ? x[idx::inflow + 1] : 0.0;
   ri.lambda1c = pp_on ? x[idx::inflow + 2] : 0.0;
@@ -265,6 +271,7 @@ State Uh60aModel::derivative(double t, const State& x, const StickInputs& u, con
     for (int i = 0; i < 3; ++i) xd[idx::inflow + i] = lr[static_cast<std::size_t>(i)];
   }
   xd[idx::tail_inflow] = to.inflow_rate;
+  xd[idx::twist_load] = (ro.mean_blade_load - x[idx::twist_load]) / d.rotor.twist_time_constant;
 
   if (out) {
     out->main_rotor = mr;

@@ -48,7 +48,7 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
 
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   double thrust = 0, c1s = 0, c1c = 0, torque = 0;
-  double coning = 0, b1c = 0, b1s = 0, lag_mean = 0;
+  double coning = 0, b1c = 0, b1s = 0, lag_mean = 0, blade_load = 0;
 
   for (int k = 0; k < nb; ++k) {
     const BladeState& bs = in.blades[k];
@@ -97,7 +97,7 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
       const double U2 = std::sqrt(UT * UT + UP * UP);
       Vec3 F = Vec3::Zero();
       if (U2 > 1e-9) {
-        const double alpha = theta_root + d.segment_twist[j] - fast_atan2(UP, UT);
+        const double alpha = theta_root + d.segment_twist[j] + d.twist_mode[j] * in.dynamic_twist_tip - fast_atan2(UP, UT);
         const SectionCoefficients c = section_coefficients(d, alpha, U2 / in.speed_of_sound);
         const double k_seg = k_air * d.segment_width[j] * U2;
         F = k_seg * (c.cl * (UT * ebeta - UP * Et) + c.cd * W);
@@ -110,6 +110,8 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
       c1s += f_up * r_over_R * sP;
       c1c += f_up * r_over_R * cP;
     }
+    const double fn = f_blade.dot(ebeta), ft = f_blade.dot(Et);
+    blade_load += std::sqrt(fn * fn + ft * ft) / nb;
     Qb += sf_blade.dot(ebeta);
     Qz += sf_blade.dot(ezeta);
     const Vec3 m_blade = h.cross(f_blade) + eb.cross(sf_blade);  // sum rho x F about the hub
@@ -165,6 +167,7 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
   out.flap_1c = b1c;
   out.flap_1s = b1s;
   out.mean_lag = lag_mean;
+  out.mean_blade_load = blade_load;
 }
 
 }  // namespace rotorship::flightsim

@@ -39,6 +39,7 @@ struct MainRotorInputs {
   Vec3 gravity{};            ///< gravity vector, m/s^2
   Vec3 hub_from_cg{};        ///< hub position relative to the CG, m
   double theta0 = 0, theta1c = 0, theta1s = 0;  ///< rad
+  double dynamic_twist_tip = 0;  ///< rad, elastic tip twist, spread by the mode shape (GENHEL's dynamic twist)
   /// Pitt-Peters inflow (downward, per Omega R): lambda0 + r(lambda1s sin P + lambda1c cos P)
   double lambda0 = 0, lambda1s = 0, lambda1c = 0;
   const BladeState* blades = nullptr;          ///< blade_count states
@@ -56,6 +57,7 @@ struct MainRotorOutputs {
   double aero_torque = 0;  ///< N*m, the torque the engine must supply
   double coning = 0, flap_1c = 0, flap_1s = 0;  ///< multiblade flap, rad
   double mean_lag = 0;     ///< rad
+  double mean_blade_load = 0;  ///< N, mean over blades of |(normal, in-plane) aerodynamic force| (dynamic twist)
   std::vector<Vec3> segment_position;  ///< relative to the hub, shaft axes, m
   std::vector<Vec3> segment_force;     ///< aerodynamic force ON THE BLADE, shaft axes, N
 };

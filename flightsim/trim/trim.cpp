@@ -12,23 +12,26 @@
 
 namespace rotorship::flightsim {
 
-Eigen::Matrix<double, 20, 1> rotor_part(const State& x) {
-  Eigen::Matrix<double, 20, 1> r;
+Eigen::Matrix<double, kRotorStates, 1> rotor_part(const State& x) {
+  Eigen::Matrix<double, kRotorStates, 1> r;
   r.head<16>() = x.segment<16>(idx::blades);
   r.segment<3>(16) = x.segment<3>(idx::inflow);
   r[19] = x[idx::tail_inflow];
+  r[20] = x[idx::twist_load];
   return r;
 }
 
-void set_rotor_part(State& x, const Eigen::Matrix<double, 20, 1>& r) {
+void set_rotor_part(State& x, const Eigen::Matrix<double, kRotorStates, 1>& r) {
   x.segment<16>(idx::blades) = r.head<16>();
   x.segment<3>(idx::inflow) = r.segment<3>(16);
   x[idx::tail_inflow] = r[19];
+  x[idx::twist_load] = r[20];
 }
 
 namespace {
 
-using Vec20 = Eigen::Matrix<double, 20, 1>;
+using Vec20 = Eigen::Matrix<double, kRotorStates, 1>;
+constexpr double kTwistLoadScale = 1e4;  ///< N: the dynamic-twist load's residual and step scale
 
 /// Rotor part after one passage, blades renumbered so that a periodic rotor maps onto its start.
 Vec20 shifted_rotor(const State& x_end) {
@@ -82,7 +85,7 @@ Trimmer::Passage Trimmer::passage(const State& x0, const StickInputs& u) const {
 }
 
 TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) const {
-  constexpr int nz = 26;
+  constexpr int nz = 6 + kRotorStates;
   Eigen::VectorXd z(nz);
   State base = m_model.initial_state(target.position, 0, 0, target.heading, target.velocity_earth);
   if (guess) {
@@ -93,7 +96,7 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
   }
   auto build = [&](const Eigen::VectorXd& zz) {
     State x = m_model.initial_state(target.position, zz[4], zz[5], target.heading, target.velocity_earth);
-    set_rotor_part(x, zz.tail<20>());
+    set_rotor_part(x, zz.tail<kRotorStates>());
     x[idx::azimuth] = 0.0;
     if (!m_model.options().pitt_peters) x.segment<3>(idx::inflow).setZero();
     return x;
@@ -102,13 +105,14 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
     const Passage p = passage(build(zz), controls_of(zz));
     Eigen::VectorXd r(nz);
     r << p.mean_acceleration, p.periodicity;
+    r[nz - 1] /= kTwistLoadScale;  // the twist load is in N: scale it like the other residuals
     return r;
   };
   // relax the rotor towards its periodic motion at the guessed controls
   for (int i = 0; i < (guess ? 2 : m_settings.relaxation_passages); ++i) {
     const State x = build(z);
     const Passage p = passage(x, controls_of(z));
-    z.tail<20>() += p.periodicity;
+    z.tail<kRotorStates>() += p.periodicity;
   }
   Eigen::VectorXd r = residual(z);
   int it = 0;
@@ -120,7 +124,7 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
     }
     Eigen::MatrixXd J(nz, nz);
     for (int j = 0; j < nz; ++j) {
-      const double hstep = j < 4 ? 1e-5 : 1e-7;
+      const double hstep = j < 4 ? 1e-5 : (j == nz - 1 ? 1e-7 * kTwistLoadScale : 1e-7);
       Eigen::VectorXd zp = z;
       zp[j] += hstep;
       J.col(j) = (residual(zp) - r) / hstep;
@@ -157,7 +161,7 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
   res.state = build(z);
   res.residual = r;
   res.max_acceleration_residual = r.head<6>().lpNorm<Eigen::Infinity>();
-  res.max_periodicity_residual = r.tail<20>().lpNorm<Eigen::Infinity>();
+  res.max_periodicity_residual = r.tail<kRotorStates>().lpNorm<Eigen::Infinity>();
   res.iterations = it;
   res.converged = ok;
   const Passage p = passage(res.state, res.controls);
@@ -186,15 +190,16 @@ Trimmer::Linear Trimmer::linearise(const TrimResult& trim) const {
   const State x0 = trim.state;
   const Vec3 e0 = euler_angles(x0);
   // rotor Jacobian of the periodicity (body and controls at the trim)
-  Eigen::Matrix<double, 20, 20> Jr;
+  Eigen::Matrix<double, kRotorStates, kRotorStates> Jr;
   {
     const Vec20 p0 = passage(x0, trim.controls).periodicity;
-    for (int j = 0; j < 20; ++j) {
+    for (int j = 0; j < kRotorStates; ++j) {
       State xp = x0;
       Vec20 r = rotor_part(xp);
-      r[j] += 1e-7;
+      const double hstep = j == kRotorStates - 1 ? 1e-7 * kTwistLoadScale : 1e-7;
+      r[j] += hstep;
       set_rotor_part(xp, r);
-      Jr.col(j) = (passage(xp, trim.controls).periodicity - p0) / 1e-7;
+      Jr.col(j) = (passage(xp, trim.controls).periodicity - p0) / hstep;
     }
   }
   const auto Jr_qr = Jr.colPivHouseholderQr();

@@ -3,8 +3,9 @@
 // linearisation about a trim.
 //
 // Trim unknowns: the four sticks, roll and pitch (heading and the flight-path
-// velocity are given), and the rotor's 20 states at azimuth 0 (4 x flap, lag
-// and rates; Pitt-Peters lambda0, 1s, 1c; tail-rotor inflow). Residuals: the
+// velocity are given), and the rotor's 21 states at azimuth 0 (4 x flap, lag
+// and rates; Pitt-Peters lambda0, 1s, 1c; tail-rotor inflow; dynamic-twist load,
+// its residual scaled by 1e4 N). Residuals: the
 // six body accelerations averaged over one blade passage (azimuth 0 to 2 pi/N,
 // RK4 with the body held at the trim condition), and the rotor's periodicity:
 // after one passage blade k must be where blade k+1 started (the N blades are
@@ -71,7 +72,7 @@ class Trimmer {
   /// body state and controls (exposed for tests).
   struct Passage {
     Eigen::Matrix<double, 6, 1> mean_acceleration;
-    Eigen::Matrix<double, 20, 1> periodicity;
+    Eigen::Matrix<double, kRotorStates, 1> periodicity;
     double thrust = 0, ct = 0, tail_thrust = 0, torque = 0, stabilator = 0;
   };
   Passage passage(const State& x0, const StickInputs& u) const;
@@ -83,7 +84,7 @@ class Trimmer {
 };
 
 /// Rotor states (20) <-> the state vector.
-Eigen::Matrix<double, 20, 1> rotor_part(const State& x);
-void set_rotor_part(State& x, const Eigen::Matrix<double, 20, 1>& r);
+Eigen::Matrix<double, kRotorStates, 1> rotor_part(const State& x);
+void set_rotor_part(State& x, const Eigen::Matrix<double, kRotorStates, 1>& r);
 
 }  // namespace rotorship::flightsim
