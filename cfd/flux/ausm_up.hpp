@@ -84,13 +84,18 @@ class AusmUp {
     const double m_half = m4p + m4m + mp;
     const double pu = -m_p.ku * p5p * p5m * (wl[0] + wr[0]) * (fa * a) * (unr - unl);
     const double p_half = p5p * wl[4] + p5m * wr[4] + pu;
-    const double mdot = a * m_half * (m_half > 0.0 ? wl[0] : wr[0]);
-    const flow::Prim& w = m_half > 0.0 ? wl : wr;
-    const double h = g / (g - 1.0) * w[4] / w[0] + 0.5 * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
+    // Upwind side chosen arithmetically: the sign of m_half is unpredictable
+    // in a low-speed flow, and a branch on it costs more than the blend.
+    const double up = m_half > 0.0 ? 1.0 : 0.0, dn = 1.0 - up;
+    const double rho = up * wl[0] + dn * wr[0];
+    const double vx = up * wl[1] + dn * wr[1], vy = up * wl[2] + dn * wr[2], vz = up * wl[3] + dn * wr[3];
+    const double pp = up * wl[4] + dn * wr[4];
+    const double mdot = a * m_half * rho;
+    const double h = g / (g - 1.0) * pp / rho + 0.5 * (vx * vx + vy * vy + vz * vz);
     f[0] = mdot;
-    f[1] = mdot * w[1] + p_half * n[0];
-    f[2] = mdot * w[2] + p_half * n[1];
-    f[3] = mdot * w[3] + p_half * n[2];
+    f[1] = mdot * vx + p_half * n[0];
+    f[2] = mdot * vy + p_half * n[1];
+    f[3] = mdot * vz + p_half * n[2];
     f[4] = mdot * h;
     return std::max(std::abs(unl) + al, std::abs(unr) + ar);
   }
