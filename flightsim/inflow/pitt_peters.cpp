@@ -15,7 +15,9 @@ std::array<double, 3> pitt_peters_rates(const PittPetersInputs& in) {
   constexpr double pi = std::numbers::pi;
   const double mu2 = in.mu_x * in.mu_x + in.mu_y * in.mu_y;
   const double mu = std::sqrt(mu2);
-  const double l0 = in.lambda[0];
+  // in ground effect the mass flow is that of the out-of-ground-effect inflow lambda0 / f,
+  // so that the steady lambda0 = f * lambda0_OGE at the same thrust (Cheeseman-Bennett)
+  const double l0 = in.lambda[0] / in.ground_factor;
   const double lt = l0 + in.mu_z;
   const double vt = std::max(std::sqrt(mu2 + lt * lt), 1e-6);
   const double vm = (mu2 + lt * (lt + l0)) / vt;

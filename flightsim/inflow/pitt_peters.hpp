@@ -14,7 +14,8 @@
 // X is limited to 0.85 (chi <= 81 deg): L(3,3) -> 0 in edgewise flow makes the
 // 1c state stiff (flightsim/README.md).
 // Optional ground effect (no-coupling mode only): the steady uniform inflow is
-// scaled by 1 - (R/4z)^2, so that at constant power T_IGE/T_OGE = 1/(1 - (R/4z)^2)
+// scaled by f = 1 - (R/4z)^2 at the same thrust (row 1 of L times f, the mass-flow
+// parameters from lambda0/f), so that at constant power T_IGE/T_OGE = 1/(1 - (R/4z)^2)
 // (Cheeseman & Bennett, ARC R&M 3021, 1955).
 
 #include <array>

@@ -96,3 +96,27 @@ TEST_CASE("Hover inflow agrees with momentum theory", "[flightsim][inflow]") {
   CHECK(h.trim.lambda0 == Approx(lambda_mt).epsilon(0.01));
   CHECK(momentum_inflow(0.0064, 0.0, 0.0) == Approx(std::sqrt(0.0032)).epsilon(1e-12));
 }
+
+TEST_CASE("Ground effect lowers the hover inflow by 1 - (R/4z)^2 at the same thrust", "[flightsim][inflow]") {
+  // steady Pitt-Peters in axial flow: lambda0 = f C_T / (2 lambda0 / f)  ->  f sqrt(C_T / 2)
+  PittPetersInputs in;
+  in.ct = 0.0064;
+  in.ground_factor = 0.9;
+  double lam = 0.05;
+  for (int i = 0; i < 20000; ++i) {
+    in.lambda = {lam, 0, 0};
+    lam += 1e-4 * pitt_peters_rates(in)[0];
+  }
+  CHECK(lam == Approx(0.9 * std::sqrt(0.0064 / 2)).epsilon(1e-9));
+  // and the aircraft trims with less collective in ground effect (cg 35 ft, hub ~40.6 ft)
+  const Hover& h = hover();
+  ModelOptions ge;
+  ge.ground_effect = true;
+  const Uh60aModel m_ge(h.data, h.cfg, ge), m_oge(h.data, h.cfg, {});
+  const TrimTarget low{Vec3(0, 0, -35 * un::ft), Vec3::Zero(), 0.0};
+  const TrimResult a = Trimmer(m_ge, nullptr).trim(low), b = Trimmer(m_oge, nullptr).trim(low);
+  const double R = h.data.rotor.radius, z_hub = 35 * un::ft - h.model.hub_from_cg().z();
+  const double f = 1 - std::pow(R / (4 * z_hub), 2);
+  CHECK(a.controls.collective_in < b.controls.collective_in - 0.02);
+  CHECK(a.lambda0 / b.lambda0 == Approx(f).epsilon(0.01));
+}
