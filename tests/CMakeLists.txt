@@ -5,7 +5,7 @@
 #   verification  measured order of accuracy, conservation, exact solutions
 #   regression    small golden outputs
 foreach(kind unit mpi process verification regression)
-  foreach(component coupling protocol cfd cfd_mesh cfd_source flightsim)
+  foreach(component coupling protocol cfd cfd_mesh cfd_source flightsim coupled)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${component}/CMakeLists.txt)
       add_subdirectory(${kind}/${component})
     endif()

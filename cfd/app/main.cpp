@@ -34,6 +34,11 @@
 #ifdef ROTORSHIP_HAVE_AIRWAKE
 #include "coupling/airwake/airwake_writer.hpp"
 #endif
+#ifdef ROTORSHIP_HAVE_COUPLED
+#include "cfd/coupled/two_way_run.hpp"
+#include "coupling/protocol/case_hash.hpp"
+#include "coupling/protocol/case_options.hpp"
+#endif
 
 namespace fs = std::filesystem;
 using namespace rotorship;
@@ -57,12 +62,14 @@ std::string hms(double seconds) {
 
 int run(int argc, char** argv, const parallel::Communicator& comm) {
   CLI::App cli{"rotorship-cfd: finite-volume Euler solver of the rotorcraft/ship airwake"};
-  std::string case_path, out_dir, restart_dir, cache_dir;
+  std::string case_path, out_dir, restart_dir, cache_dir, exchange_dir;
   bool standalone = false;
   long max_steps = -1;
   int mesh_threads = 1;
   cli.add_option("case", case_path, "case file (YAML)")->required()->check(CLI::ExistingFile);
   cli.add_flag("--standalone", standalone, "run without the flight simulation (airwake, actuator-disk rotors)");
+  cli.add_option("--exchange", exchange_dir,
+                 "two-way coupled run with rotorship-flightsim through this exchange directory");
   cli.add_option("--out", out_dir, "output directory (default out/<case.name>)");
   cli.add_option("--restart", restart_dir, "checkpoint directory to continue from (same rank count)");
   cli.add_option("--mesh-cache", cache_dir, "mesh cache directory (default <out>/../mesh_cache)");
@@ -73,10 +80,12 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   } catch (const CLI::ParseError& e) {
     return comm.is_root() ? cli.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
   }
-  if (!standalone)
-    throw std::runtime_error(
-        "coupled mode (with rotorship-flightsim through the exchange directory) is not built into this "
-        "rotorship-cfd yet: run with --standalone");
+  if (standalone == !exchange_dir.empty())
+    throw std::runtime_error("give either --standalone (the CFD alone) or --exchange DIR (two-way coupled run "
+                             "with rotorship-flightsim), not both or neither");
+#ifndef ROTORSHIP_HAVE_COUPLED
+  if (!standalone) throw std::runtime_error("this rotorship-cfd was built without cfd/coupled: run with --standalone");
+#endif
 
   const casefile::Schema schema = app::cfd_schema();
   const casefile::CaseFile cf = casefile::CaseFile::load(case_path, schema);
@@ -199,6 +208,40 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   auto airwake_frame = [] {};
 #endif
 
+#ifdef ROTORSHIP_HAVE_COUPLED
+  if (!standalone) {
+    // Two-way: the flight simulation's loads drive the rotor sources; its
+    // step count and clock set the run's length (coupling.duration / step).
+    protocol::ParticipantOptions po = protocol::participant_options_from_case(cf);
+    po.case_hash = protocol::case_file_hash(case_path);
+    coupled::CfdExchange exchange(comm, exchange_dir, po);
+    coupled::TwoWaySettings ts;
+    ts.coupling_step = cf.quantity("coupling.step");
+    ts.steps = std::lround(cf.quantity("coupling.duration") / ts.coupling_step);
+    ts.trim_time = cf.quantity("coupling.trim_time");
+    ts.progress_every = std::max(1, o.progress_every / 10);
+    if (comm.is_root())
+      std::printf("two-way: run %s in %s, %lld coupling steps of %.4f s after %.3f s of trim flow\n",
+                  exchange.run_id().c_str(), exchange_dir.c_str(), static_cast<long long>(ts.steps), ts.coupling_step,
+                  ts.trim_time);
+    outputs(false);
+    const coupled::TwoWayStats st = coupled::run_two_way(solver, sampler, exchange, ts, [&](std::int64_t) {
+      outputs(false);
+      if (solver.time() >= t_ckpt * (1.0 - 1e-12)) {
+        io::write_checkpoint(solver, out / "checkpoint");
+        t_ckpt = next_time(solver.time(), o.checkpoint_interval);
+      }
+    });
+    io::write_checkpoint(solver, out / "checkpoint");
+    outputs(true);
+    if (comm.is_root())
+      std::printf("done: %lld coupling steps, %lld trim + %lld coupled sub-steps, %.1f s wall\n",
+                  static_cast<long long>(st.coupling_steps), static_cast<long long>(st.trim_substeps),
+                  static_cast<long long>(st.substeps), st.wall_seconds);
+    return 0;
+  }
+#endif
+
   outputs(false);
   airwake_frame();
   const auto t0 = std::chrono::steady_clock::now();
@@ -254,7 +297,9 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  // The exchange's heartbeat thread makes no MPI calls: FUNNELED suffices.
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   int rc = 0;
   {
     parallel::Communicator comm(MPI_COMM_WORLD);

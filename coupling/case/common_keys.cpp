@@ -30,6 +30,9 @@ void declare_common_keys(Schema& s) {
   s.quantity("coupling.step", Dimension::time, "flight-simulation step = exchange interval (the paper: 0.01 s)")
       .defaults("0.01 s").positive();
   s.quantity("coupling.duration", Dimension::time, "simulated time of the run after trim").required().positive();
+  s.quantity("coupling.trim_time", Dimension::time,
+             "two-way: CFD time converged with the flight simulation's trim loads before step 0 (the paper's trim phase)")
+      .defaults("1 s").at_least(0.0);
   s.text("coupling.exchange_dir", "exchange directory (empty: <out>/exchange)").defaults("");
   s.quantity("coupling.peer_timeout", Dimension::time,
              "how long a side waits without a sign of life from its peer before it stops with an error")

@@ -30,19 +30,23 @@ namespace un = rotorship::units;
 
 int main(int argc, char** argv) {
   CLI::App app{"rotorship-flightsim: UH-60A flight dynamics (GENHEL-style)"};
-  std::string case_path, mode, out_dir;
+  std::string case_path, mode, out_dir, exchange_dir, airwake_database;
   bool no_plot = false;
   app.add_option("case", case_path, "case file (YAML)")->required();
   app.add_option("--mode", mode, "coupling mode (default: the case's coupling.mode)")
       ->check(CLI::IsMember({"none", "one-way", "two-way"}));
   app.add_option("--out", out_dir, "output directory (default: out/<case name>)");
   app.add_flag("--no-plot", no_plot, "skip the PNG");
+  app.add_option("--exchange", exchange_dir, "two-way: the exchange directory (default: coupling.exchange_dir, else <out>/exchange)");
+  app.add_option("--airwake-database", airwake_database, "one-way: the airwake database (default: coupling.airwake_database)");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto schema = fs::flightsim_schema();
     const auto cf = rotorship::casefile::CaseFile::load(case_path, schema);
     fs::FlightsimCase c = fs::read_flightsim_case(cf);
     if (!mode.empty()) c.mode = mode;
+    if (!exchange_dir.empty()) c.exchange_dir = exchange_dir;
+    if (!airwake_database.empty()) c.airwake_database = airwake_database;
     if (out_dir.empty()) out_dir = "out/" + c.name;
     std::filesystem::create_directories(out_dir);
 #ifndef ROTORSHIP_HAVE_AIRWAKE

@@ -1,0 +1,10 @@
+# The two programs coupled for real: rotorship-cfd (2 ranks) and
+# rotorship-flightsim through one exchange directory.
+if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
+  add_test(NAME "coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way.sh $<TARGET_FILE:rotorship-cfd>
+                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+  set_tests_properties("coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
+                       PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
+endif()
