@@ -1,5 +1,6 @@
 #include "cfd/source/blade_segment_source.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -63,12 +64,28 @@ void BladeSegmentSource::add_force_density(const CellView& cells, std::span<Vec3
     const double rc = m_params.cutoff_chords * m_current[s].chord;
     cut2[s] = rc * rc;
   }
+  // Candidate cells: those within reach of any segment's kernel (a sphere
+  // round the hub), so each segment scans the rotor's neighbourhood, not the mesh.
+  double reach = 0.0;
+  for (std::size_t s = 0; s < nseg; ++s) {
+    const Vec3 d = m_current[s].position - m_state.hub_position;
+    reach = std::max(reach, std::sqrt(dot(d, d)) + std::sqrt(cut2[s]));
+  }
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = cells.centroid[i] - m_state.hub_position;
+    if (dot(d, d) <= reach * reach) near.push_back(i);
+  }
+  std::vector<std::size_t> all_cells;  // for a widened kernel (rare)
   auto accumulate = [&](std::size_t s, std::vector<double>& into) {
     const Vec3& x = m_current[s].position;
     const double c2 = m_current[s].chord * m_current[s].chord;
     double* out = &into[s * 3];
     out[0] = out[1] = out[2] = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<std::size_t>& scan = cut2[s] * 0.999 <= std::pow(m_params.cutoff_chords * m_current[s].chord, 2)
+                                               ? near
+                                               : all_cells;
+    for (std::size_t i : scan) {
       const Vec3 d = cells.centroid[i] - x;
       const double d2 = dot(d, d);
       if (d2 > cut2[s]) continue;
@@ -87,6 +104,8 @@ void BladeSegmentSource::add_force_density(const CellView& cells, std::span<Vec3
     for (std::size_t s = 0; s < nseg; ++s) missing += sums[s * 3] > 0.0 ? 0.0 : 1.0;
     if (missing == 0.0) break;
     // Only the missing segments are summed again (the others are global already).
+    if (all_cells.empty())
+      for (std::size_t i = 0; i < n; ++i) all_cells.push_back(i);
     std::vector<double> redo(nseg * 3, 0.0);
     for (std::size_t s = 0; s < nseg; ++s) {
       if (sums[s * 3] > 0.0) continue;
@@ -139,7 +158,8 @@ void BladeSegmentSource::add_force_density(const CellView& cells, std::span<Vec3
     const Vec3& x = m_current[s].position;
     const Vec3& F = m_current[s].force;
     const double scale = 1.0 / sums[s * 3];
-    for (std::size_t i = 0; i < n; ++i) {
+    const bool widened = cut2[s] * 0.999 > std::pow(m_params.cutoff_chords * m_current[s].chord, 2);
+    for (std::size_t i : widened ? all_cells : near) {
       const Vec3 d = cells.centroid[i] - x;
       const double d2 = dot(d, d);
       if (d2 > cut2[s]) continue;

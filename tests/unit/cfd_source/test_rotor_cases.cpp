@@ -57,5 +57,5 @@ TEST_CASE("rotor cases read cleanly and carry the documented Table 1 rotor", "[c
       ++count;
     }
   }
-  CHECK(count == 9);
+  CHECK(count == 10);
 }
