@@ -1,0 +1,16 @@
+# Every shipped case file validates against both programs' keys (the case
+# files cannot drift from the parsers), and a broken one is refused.
+if(TARGET rotorship-case-doc)
+  file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*/*.yaml)
+  foreach(f ${case_files})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+    add_test(NAME "case file valid: ${rel}" COMMAND rotorship-case-doc --check ${f})
+    set_tests_properties("case file valid: ${rel}" PROPERTIES LABELS "regression;coupling" TIMEOUT 30)
+  endforeach()
+  add_test(NAME "case file with errors is refused with every problem listed"
+           COMMAND rotorship-case-doc --check ${CMAKE_CURRENT_SOURCE_DIR}/broken_case.yaml)
+  set_tests_properties("case file with errors is refused with every problem listed" PROPERTIES
+    WILL_FAIL FALSE
+    PASS_REGULAR_EXPRESSION "3 problems in case file.*coupling.mode.*did you mean 'two-way'.*cfd.boundaries\\[0\\].type.*flightsim.initial.altitude"
+    LABELS "regression;coupling" TIMEOUT 30)
+endif()
