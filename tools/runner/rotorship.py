@@ -1,0 +1,210 @@
+"""rotorship's case runner: validates a case, meshes (cached), launches the
+programs the coupling mode needs, and collects time histories and plots.
+
+Called by tools/rotorship after set-up and build; see `tools/rotorship --help`.
+Modes (the paper's three):
+  none     rotorship-flightsim alone, Pitt-Peters inflow, steady wind
+  one-way  a rotor-free CFD run writes the airwake database (once, cached by
+           the case's CFD inputs); the flight simulation flies through it
+  two-way  both programs at once, exchanging loads and velocities each step
+"""
+import argparse
+import datetime
+import hashlib
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+TOP = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("ROTORSHIP_BUILD_DIR", TOP / "build"))
+
+
+def fail(msg):
+    print(f"rotorship: error: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def find_program(name):
+    for p in BUILD.rglob(name):
+        if p.is_file() and os.access(p, os.X_OK):
+            return p
+    fail(f"{name} is not built in {BUILD} (run tools/rotorship without ROTORSHIP_NO_BUILD)")
+
+
+def mpirun_prefix(ranks):
+    env = os.environ
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    args = ["mpirun", "-np", str(ranks)]
+    if ranks > (os.cpu_count() or 1):
+        args.append("--oversubscribe")
+    return args
+
+
+def read_case(path):
+    try:
+        with open(path) as f:
+            doc = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        fail(f"{path}: {e}")
+    if not isinstance(doc, dict):
+        fail(f"{path}: a case file is a YAML map of sections")
+    return doc
+
+
+def check_case(case_path):
+    """Both programs' schemas, all problems at once (tools/case-doc --check)."""
+    doc_tool = find_program("rotorship-case-doc")
+    r = subprocess.run([str(doc_tool), "--check", str(case_path)])
+    if r.returncode != 0:
+        sys.exit(r.returncode)
+
+
+def run(cmd, log_path, cwd=None):
+    print("rotorship: $ " + " ".join(str(c) for c in cmd), file=sys.stderr)
+    with open(log_path, "w") as log:
+        p = subprocess.Popen([str(c) for c in cmd], cwd=cwd, stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, text=True, bufsize=1)
+        for line in p.stdout:
+            sys.stderr.write(line)
+            log.write(line)
+        return p.wait()
+
+
+def run_none(case_path, doc, out, args):
+    fs = find_program("rotorship-flightsim")
+    rc = run([fs, case_path, "--mode", "none", "--out", out], out / "flightsim.log")
+    if rc != 0:
+        fail(f"rotorship-flightsim failed (exit {rc}); log: {out / 'flightsim.log'}")
+
+
+def airwake_database_for(case_path, doc, args):
+    """The directory of the rotor-free run whose database this case uses:
+    cached by the case's CFD inputs, wind, atmosphere and duration, so the
+    same airwake serves every trajectory flown through it."""
+    key = yaml.safe_dump({k: doc.get(k) for k in ("cfd", "wind", "atmosphere")} |
+                         {"duration": (doc.get("coupling") or {}).get("duration")}, sort_keys=True)
+    h = hashlib.sha256(key.encode()).hexdigest()[:16]
+    return TOP / ".cache" / "airwake" / h
+
+
+def run_one_way(case_path, doc, out, args):
+    """A rotor-free CFD run writes the airwake database once (cached by the
+    case's CFD inputs); the flight simulation then flies through it."""
+    given = (doc.get("coupling") or {}).get("airwake_database") or ""
+    db_dir = airwake_database_for(case_path, doc, args)
+    db_name = ((doc.get("cfd") or {}).get("airwake_database") or {}).get("file", "airwake.rsaw")
+    db = db_dir / db_name
+    if given:
+        db = Path(given) if Path(given).is_absolute() else (Path(case_path).parent / given).resolve()
+        if not db.exists():
+            fail(f"{case_path}: coupling.airwake_database '{given}': no such file")
+    elif db.exists():
+        print(f"rotorship: airwake database (cached): {db}", file=sys.stderr)
+    else:
+        if not (doc.get("cfd") or {}).get("airwake_database"):
+            fail(f"{case_path}: one-way mode needs cfd.airwake_database (the lattice to sample) "
+                 "or coupling.airwake_database (an existing database)")
+        cfd = find_program("rotorship-cfd")
+        rc = run(mpirun_prefix(args.ranks) + [cfd, case_path, "--standalone", "--out", db_dir],
+                 out / "cfd.log")
+        if rc != 0 or not db.exists():
+            fail(f"rotor-free CFD run failed (exit {rc}); log: {out / 'cfd.log'}")
+    fs = find_program("rotorship-flightsim")
+    rc = run([fs, case_path, "--mode", "one-way", "--airwake-database", db, "--out", out],
+             out / "flightsim.log")
+    if rc != 0:
+        fail(f"rotorship-flightsim failed (exit {rc}); log: {out / 'flightsim.log'}")
+
+
+TIME_UNITS = {"s": 1.0, "ms": 1e-3, "us": 1e-6, "min": 60.0}
+
+
+def coupling_step_seconds(doc):
+    text = str((doc.get("coupling") or {}).get("step", "0.01 s")).split()
+    if len(text) != 2 or text[1] not in TIME_UNITS:
+        fail(f"coupling.step '{' '.join(text)}': expected a number and one of {', '.join(TIME_UNITS)}")
+    return float(text[0]) * TIME_UNITS[text[1]]
+
+
+def run_two_way(case_path, doc, out, args):
+    """Both programs at once through out/exchange, as the launch-script pair
+    would run them on two nodes of a cluster."""
+    exchange = out / "exchange"
+    exchange.mkdir(parents=True, exist_ok=True)
+    session = find_program("rotorship-session")
+    r = subprocess.run([str(session), "create", "--dir", str(exchange), "--step",
+                        repr(coupling_step_seconds(doc)), "--case-file", str(case_path)],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"could not create the exchange session: {r.stderr.strip()}")
+    print(f"rotorship: exchange {exchange}, run {r.stdout.strip()}", file=sys.stderr)
+    env = dict(os.environ, ROTORSHIP_BUILD_DIR=str(BUILD))
+    with open(out / "cfd.log", "w") as cfd_log:
+        cfd = subprocess.Popen([str(TOP / "tools" / "launch-cfd"), str(case_path), "--exchange", str(exchange),
+                                "--out", str(out / "cfd"), "--ranks", str(args.ranks)],
+                               stdout=cfd_log, stderr=subprocess.STDOUT, env=env)
+        rc_fs = run([TOP / "tools" / "launch-flightsim", case_path, "--exchange", exchange, "--out", out],
+                    out / "flightsim.log")
+        if rc_fs != 0:
+            # A flight sim that stopped early leaves the CFD waiting (it reports the
+            # peer's exit itself within its peer timeout); do not wait that long.
+            time.sleep(5)
+            if cfd.poll() is None:
+                cfd.send_signal(signal.SIGTERM)
+        rc_cfd = cfd.wait()
+    tail = (out / "cfd.log").read_text(errors="replace").splitlines()
+    print("rotorship: last lines of the CFD's log:\n  " + "\n  ".join(tail[-6:]), file=sys.stderr)
+    if rc_fs != 0 or rc_cfd != 0:
+        fail(f"two-way run failed: flightsim exit {rc_fs}, cfd exit {rc_cfd}; logs in {out}")
+
+
+def main():
+    ap = argparse.ArgumentParser(prog="tools/rotorship", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run a case")
+    r.add_argument("case", type=Path)
+    r.add_argument("--mode", choices=["none", "one-way", "two-way"],
+                   help="coupling mode (default: the case's coupling.mode)")
+    r.add_argument("--out", type=Path, help="output directory (default runs/<name>-<mode>-<time>)")
+    r.add_argument("--ranks", type=int, default=os.cpu_count() or 1, help="CFD MPI ranks")
+    c = sub.add_parser("check", help="validate a case file")
+    c.add_argument("case", type=Path)
+    sub.add_parser("case-doc", help="print the case-file reference")
+    args = ap.parse_args()
+
+    if args.command == "case-doc":
+        sys.exit(subprocess.run([str(find_program("rotorship-case-doc"))]).returncode)
+    case_path = args.case.resolve()
+    if not case_path.exists():
+        fail(f"{args.case}: no such case file")
+    check_case(case_path)
+    if args.command == "check":
+        print(f"rotorship: {args.case}: valid")
+        return
+    doc = read_case(case_path)
+    mode = args.mode or (doc.get("coupling") or {}).get("mode", "none")
+    name = (doc.get("case") or {}).get("name", case_path.stem)
+    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+    out = (args.out or TOP / "runs" / f"{name}-{mode}-{stamp}").resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copy(case_path, out / "case.yaml")
+    print(f"rotorship: case {name}, mode {mode}, output {out}", file=sys.stderr)
+    t0 = time.time()
+    {"none": lambda: run_none(case_path, doc, out, args),
+     "one-way": lambda: run_one_way(case_path, doc, out, args),
+     "two-way": lambda: run_two_way(case_path, doc, out, args)}[mode]()
+    print(f"rotorship: done in {time.time() - t0:.0f} s; results in {out}", file=sys.stderr)
+    for f in sorted(out.glob("*.csv")) + sorted(out.glob("*.png")) + sorted(out.glob("cfd/*.csv")):
+        print(f"  {f}")
+
+
+if __name__ == "__main__":
+    main()
