@@ -3,7 +3,7 @@
 # hangar at about 35 ft, in a 16 kt wind from West to East, fully coupled:
 # the CFD carries the rotor's blade loads (eq. 6) and the tail-rotor disk, the
 # flight simulation flies in the CFD's velocities. Workstation size: the
-# hangar mesh of cases/hangar/coarse.yaml refined to 1.5 m around the rotor.
+# hangar mesh of cases/hangar/coarse.yaml refined to 2 m around the rotor.
 #   tools/rotorship run cases/hangar-coupled/hover-100ft.yaml            (two-way)
 #   tools/rotorship run cases/hangar-coupled/hover-100ft.yaml --mode one-way
 #   tools/rotorship run cases/hangar-coupled/hover-100ft.yaml --mode none
@@ -47,7 +47,7 @@ cfd:
         cell_size: 5 m
       - center: [0 m, 100 ft, -10 m]    # the rotor (R = 8.18 m), its wake to the ground
         half_size: [11 m, 11 m, 10 m]
-        cell_size: 1.5 m
+        cell_size: 2 m
   boundaries:
     - {group: ground, type: slip-wall}
     - {group: hangar, type: slip-wall}
