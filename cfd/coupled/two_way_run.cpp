@@ -46,7 +46,25 @@ TwoWayStats run_two_way(flow::EulerSolver& solver, const sample::PointSampler& s
   if (root)
     std::printf("two-way: trim loads received (%zu rotors); trim flow for %.3f s\n", trim.rotors.size(),
                 settings.trim_time);
-  stats.trim_substeps = advance_to(solver, solver.time() + settings.trim_time, &info);
+  {
+    // The trim flow can be thousands of sub-steps: show its progress too.
+    const double t_end = solver.time() + settings.trim_time;
+    const double t_begin = solver.time();
+    const auto trim_wall0 = std::chrono::steady_clock::now();
+    while (solver.time() < t_end - 1e-12 * std::max(1.0, std::abs(t_end))) {
+      info = solver.step(t_end - solver.time());
+      ++stats.trim_substeps;
+      if (root && stats.trim_substeps % (10 * settings.progress_every) == 0) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - trim_wall0).count();
+        const double done = (solver.time() - t_begin) / std::max(settings.trim_time, 1e-300);
+        std::printf("trim flow: t %.3f of %.3f s  sub-step %lld  dt %.3e s  CFL %.3f  res %.3e  %.2f sub-steps/s  ETA %s\n",
+                    solver.time() - t_begin, settings.trim_time, static_cast<long long>(stats.trim_substeps), info.dt,
+                    info.cfl, info.residual, static_cast<double>(stats.trim_substeps) / std::max(wall, 1e-9),
+                    hms(wall * (1.0 - done) / std::max(done, 1e-9)).c_str());
+        std::fflush(stdout);
+      }
+    }
+  }
   // The coupled clock: flight-sim time t corresponds to CFD time t0 + t.
   const double t0 = solver.time();
 

@@ -328,7 +328,7 @@ class Validator {
 };
 
 std::string fnv1a_hex(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis (Fowler, Noll, Vo)
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 1099511628211ull;

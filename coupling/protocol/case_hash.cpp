@@ -9,7 +9,7 @@
 namespace rotorship::protocol {
 
 std::string fnv1a64_hex(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;  // the project's basis (case_hash.hpp)
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 1099511628211ull;

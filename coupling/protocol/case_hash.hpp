@@ -1,11 +1,10 @@
 #pragma once
 // The case hash in `session`: both programs compare it with the hash of the
 // case file they read, so that a run never couples two different cases.
-// Same convention as casefile::CaseFile::content_hash() and tools/runner's
-// case_hash(): FNV-1a over the file's bytes with prime 1099511628211 and
-// offset basis 1469598103934665603, as 16 lowercase hex digits. (That basis is
-// the project's, one digit short of the standard FNV-1a 64 basis
-// 14695981039346656037; what matters is that launcher and programs agree.)
+// Same convention as casefile::CaseFile::content_hash(): FNV-1a 64 over the
+// file's bytes (prime 1099511628211, offset basis 14695981039346656037), as
+// 16 lowercase hex digits; the launcher gets it from `rotorship-session
+// create --case-file`, so all three agree by construction.
 
 #include <filesystem>
 #include <string>

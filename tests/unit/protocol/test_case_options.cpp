@@ -22,8 +22,9 @@ TEST_CASE("protocol: participant options come from coupling.peer_timeout and cou
 }
 
 TEST_CASE("protocol: the case hash equals CaseFile::content_hash and changes with one byte", "[protocol]") {
-  // the project's basis 1469598103934665603 = 0x14650fb0739d0383: the empty input hashes to it
-  CHECK(protocol::fnv1a64_hex("") == "14650fb0739d0383");
+  // FNV-1a 64 reference values: the empty input hashes to the offset basis, "a" to af63dc4c8601ec8c
+  CHECK(protocol::fnv1a64_hex("") == "cbf29ce484222325");
+  CHECK(protocol::fnv1a64_hex("a") == "af63dc4c8601ec8c");
   protocol::test::TempDir dir;
   const std::string text = "case: {name: t}\ncoupling: {duration: 1 s}\n";
   protocol::write_file_atomic(dir.path(), "a.yaml", text);
