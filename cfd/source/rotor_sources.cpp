@@ -78,7 +78,7 @@ double required_quantity(const casefile::CaseFile::Item& item, const std::string
 
 }  // namespace
 
-std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::CaseFile& case_file) {
+std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::CaseFile& case_file, WarningSink warn) {
   std::vector<std::unique_ptr<MomentumSource>> out;
   const double density = case_file.quantity("atmosphere.density");
   for (const casefile::CaseFile::Item& item : case_file.items("cfd.rotors")) {
@@ -92,12 +92,14 @@ std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::
       p.name = name;
       p.reference_density = density;
       p.cutoff_chords = item.quantity("kernel_cutoff");
+      p.warn = warn;
       out.push_back(std::make_unique<BladeSegmentSource>(p));
       continue;
     }
     ActuatorDiskParams p;
     p.name = name;
     p.reference_density = density;
+    p.warn = warn;
     for (const char* key : {"hub_position", "radius"})
       if (!item.has(key))
         throw std::invalid_argument(fmt::format("{}: rotor key '{}' is required for an actuator disk", item.where(), key));

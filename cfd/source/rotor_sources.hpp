@@ -17,6 +17,7 @@
 
 #include "cfd/source/momentum_source.hpp"
 #include "cfd/source/rotor_loads.hpp"
+#include "cfd/source/rotor_params.hpp"
 #include "coupling/protocol/messages.hpp"
 
 namespace rotorship::casefile {
@@ -45,7 +46,10 @@ void declare_rotor_source_keys(casefile::Schema& schema);
 
 /// One source per cfd.rotors[] item, in file order. Throws with the file
 /// position, key and value for inconsistent items (e.g. root_cutout >= radius).
-std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::CaseFile& case_file);
+/// `warn` receives the sources' warnings (coarse mesh against a kernel); pass
+/// one that prints on rank 0 only. Empty: every rank warns through spdlog.
+std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::CaseFile& case_file,
+                                                                WarningSink warn = {});
 
 /// The loads a rotor source computed at its last add_force_density (nullptr
 /// for a source that is not a rotor).

@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "cfd/source/actuator_disk.hpp"
 #include "cfd/source/blade_segment_source.hpp"
@@ -87,6 +90,20 @@ TEST_CASE("cfd.rotors[]: a main disk, a flight-simulation tail disk and blade se
   nobody.name = "spare";
   CHECK_THROWS_WITH(apply_rotor_states(sources, {nobody}, 0.0), Catch::Contains("spare") && Catch::Contains("tail"));
   CHECK(rotor_loads(*sources[0]) != nullptr);
+}
+
+TEST_CASE("cfd.rotors[]: the sources' warnings go to the sink the caller passes", "[keys]") {
+  const casefile::CaseFile c = casefile::CaseFile::parse(kTwoRotors, "two.yaml", schema());
+  std::vector<std::string> seen;
+  const auto sources = make_rotor_sources(c, [&](std::string_view w) { seen.emplace_back(w); });
+  // A disk on four cells far coarser than its 20 x 36 bins warns once.
+  const std::vector<Vec3> centroid{{0, 0, -30.48}, {3, 0, -30.48}, {-3, 2, -30.48}, {0, -3, -30.48}};
+  const std::vector<double> volume(4, 27.0), density(4, 1.2);
+  const std::vector<Vec3> velocity(4, Vec3{0, 0, 9.0});
+  std::vector<Vec3> f(4, Vec3{0, 0, 0});
+  sources[0]->add_force_density(CellView{centroid, volume, density, velocity, {}}, f);
+  REQUIRE(seen.size() == 1);
+  CHECK(seen[0].find("main") != std::string::npos);
 }
 
 TEST_CASE("cfd.rotors[]: a blade-element disk without its chord is an error naming the key and the line", "[keys]") {
