@@ -129,7 +129,12 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     return flow::Prim{setup.density, u[0], u[1], u[2], setup.pressure};
   });
 #ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
-  for (auto& s : source::make_rotor_sources(cf)) solver.add_source(std::move(s));
+  // The sources' warnings come from global (summed) quantities, so every rank
+  // sees them: rank 0 alone prints.
+  const source::WarningSink warn = [&comm](std::string_view m) {
+    if (comm.is_root()) std::fprintf(stderr, "rotorship-cfd: warning: %.*s\n", static_cast<int>(m.size()), m.data());
+  };
+  for (auto& s : source::make_rotor_sources(cf, warn)) solver.add_source(std::move(s));
 #endif
   if (!restart_dir.empty()) io::read_checkpoint(solver, restart_dir);
   const bool restarted = !restart_dir.empty();

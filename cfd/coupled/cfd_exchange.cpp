@@ -2,16 +2,37 @@
 
 #include <stdexcept>
 
+#include "coupling/protocol/atomic_file.hpp"
 #include "coupling/protocol/data_file.hpp"
 #include "coupling/protocol/errors.hpp"
+#include "coupling/protocol/host.hpp"
+#include "coupling/protocol/peer_files.hpp"
 
 namespace rotorship::cfd::coupled {
 
 namespace {
 
-// Prefix that marks a broadcast error from rank 0 (a PeerError stays
-// recognisable as one on the other ranks' messages).
-constexpr const char* k_error_prefix = "E:";
+// A CFD that fails to join (a session for another case, a bad directory)
+// leaves its exit file so that the flight simulation, already waiting for
+// its hello, stops at once with the reason instead of after its start-up
+// timeout. Not when another CFD has joined: that one is alive.
+void report_failed_start(const std::filesystem::path& dir, const std::string& why) {
+  try {
+    if (std::filesystem::exists(dir / protocol::file_name_hello(protocol::Side::cfd)) ||
+        std::filesystem::exists(dir / protocol::file_name_exit(protocol::Side::cfd)))
+      return;
+    protocol::ExitRecord r;
+    r.side = protocol::Side::cfd;
+    r.run = protocol::read_session(dir).run;
+    r.status = protocol::ExitStatus::error;
+    r.host = protocol::host_name();
+    r.pid = protocol::process_id();
+    r.reason = "start-up failed: " + why;
+    protocol::write_file_atomic(dir, protocol::file_name_exit(protocol::Side::cfd), protocol::format_exit(r));
+  } catch (const std::exception&) {
+    // No readable session: nobody can be waiting on this directory.
+  }
+}
 
 }  // namespace
 
@@ -26,6 +47,7 @@ CfdExchange::CfdExchange(const parallel::Communicator& comm, const std::filesyst
       m_run = m_participant->session().run;
     } catch (const std::exception& e) {
       error = e.what();
+      report_failed_start(exchange_dir, error);
     }
   }
   propagate(error);

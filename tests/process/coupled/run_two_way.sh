@@ -52,4 +52,25 @@ if "$cfd" "$case_file" --exchange "$ex" --out "$work/cfd2" --mesh-cache "$work/m
   echo "FAIL: a second run on a used exchange directory was accepted"; exit 1
 fi
 echo "--- second start:"; tail -n 3 "$work/again.log"
+# A CFD started on another case file (a different hash than the session's)
+# refuses to join and leaves exit.cfd: the waiting flight simulation stops
+# within seconds naming the CFD's reason, not after its start-up timeout.
+ex2=$work/exchange2
+mkdir -p "$ex2"
+"$session" create --dir "$ex2" --step 0.01 --case-file "$case_file" >/dev/null
+sed 's/^case:$/case:  # another case/' "$case_file" >"$work/other.yaml"
+start=$(date +%s)
+"$fs" "$case_file" --mode two-way --exchange "$ex2" --out "$work/fs2" --no-plot >"$work/fs2.log" 2>&1 &
+fs_pid=$!
+rc_cfd2=0
+mpirun -np 1 "$cfd" "$work/other.yaml" --exchange "$ex2" --out "$work/cfd3" --mesh-cache "$work/mesh" \
+  >"$work/cfd3.log" 2>&1 || rc_cfd2=$?
+rc_fs2=0
+wait "$fs_pid" || rc_fs2=$?
+elapsed=$(( $(date +%s) - start ))
+echo "--- CFD on another case: cfd exit $rc_cfd2, flightsim exit $rc_fs2 after ${elapsed} s"
+tail -n 2 "$work/fs2.log"
+[ "$rc_cfd2" != 0 ] && [ "$rc_fs2" != 0 ] || { echo "FAIL: a mismatched case was accepted"; exit 1; }
+[ "$elapsed" -lt 60 ] || { echo "FAIL: the flight sim waited ${elapsed} s for a CFD that had given up"; exit 1; }
+grep -q "case hash" "$work/fs2.log" || { echo "FAIL: the flight sim does not name the CFD's reason"; exit 1; }
 echo PASS
