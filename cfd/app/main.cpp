@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -59,6 +60,26 @@ std::string hms(double seconds) {
   std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
   return buf;
 }
+
+#ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
+// Each actuator disk's radial distribution (inflow, dT/dr) as of its last
+// update, to <out>/rotor_<name>_radial.csv, written whole then renamed so a
+// reader never sees half a file. Rank 0 only: the disk's sums are global.
+void write_radial_distributions(const flow::EulerSolver& solver, const std::filesystem::path& out) {
+  for (const auto& s : solver.sources()) {
+    const std::string csv = source::format_radial_csv(*s);
+    if (csv.empty()) continue;
+    const std::filesystem::path path = out / ("rotor_" + s->name() + "_radial.csv");
+    const std::filesystem::path tmp = path.string() + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << csv;
+      if (!f) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    std::filesystem::rename(tmp, path);
+  }
+}
+#endif
 
 int run(int argc, char** argv, const parallel::Communicator& comm) {
   CLI::App cli{"rotorship-cfd: finite-volume Euler solver of the rotorcraft/ship airwake"};
@@ -276,6 +297,7 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
 #ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
       for (const auto& s : solver.sources())
         if (const auto* l = source::rotor_loads(*s)) std::printf("  %s\n", source::format_loads(s->name(), *l).c_str());
+      write_radial_distributions(solver, out);
 #endif
       std::fflush(stdout);
     }

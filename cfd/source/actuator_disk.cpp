@@ -138,6 +138,11 @@ void ActuatorDiskSource::add_force_density(const CellView& cells, std::span<Vec3
   // 3. Force ON THE AIR in each bin (Earth frame), and the rotor's loads.
   std::vector<Vec3> bin_force(static_cast<std::size_t>(nbins), Vec3{0.0, 0.0, 0.0});
   m_bin_inflow.assign(static_cast<std::size_t>(nbins), 0.0);
+  m_annuli.assign(static_cast<std::size_t>(nr), DiskAnnulus{});
+  for (int j = 0; j < nr; ++j) {
+    m_annuli[static_cast<std::size_t>(j)].r_inner = j * dr_bin;
+    m_annuli[static_cast<std::size_t>(j)].r_outer = (j + 1) * dr_bin;
+  }
   const Vec3& ez = m_frame.axis();
   const double loaded_area = pi * (R * R - blade.root_cutout * blade.root_cutout);
   double thrust = 0.0, torque = 0.0, inflow_area = 0.0;
@@ -149,6 +154,9 @@ void ActuatorDiskSource::add_force_density(const CellView& cells, std::span<Vec3
     state_of(b, rho, u);
     const double u_p = -dot(u, ez);  // down through the disk, against the thrust
     m_bin_inflow[static_cast<std::size_t>(b)] = u_p;
+    DiskAnnulus& ann = m_annuli[static_cast<std::size_t>(j)];
+    ann.inflow += u_p / npsi;
+    const double thrust_before = thrust;
     const double r_lo = j * dr_bin, r_hi = (j + 1) * dr_bin;
     inflow_area += u_p * 0.5 * dpsi * (r_hi * r_hi - r_lo * r_lo);
     Vec3 on_blade{0.0, 0.0, 0.0};
@@ -170,6 +178,7 @@ void ActuatorDiskSource::add_force_density(const CellView& cells, std::span<Vec3
       on_blade = (p.thrust * area / loaded_area) * ez;
       thrust += p.thrust * area / loaded_area;
     }
+    ann.thrust_per_span += (thrust - thrust_before) / dr_bin;
     bin_force[static_cast<std::size_t>(b)] = -1.0 * on_blade;
   }
 

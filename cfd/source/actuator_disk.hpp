@@ -36,6 +36,15 @@ struct DiskIntegrals {
 };
 DiskIntegrals disk_discrete_integrals(const CellView& cells, const RotorFrame& frame, double radius, double eps);
 
+/// One annulus of the disk as the last add_force_density saw it: what an
+/// engineer holds against blade-element momentum theory's radial solution.
+struct DiskAnnulus {
+  double r_inner = 0.0;       ///< m
+  double r_outer = 0.0;       ///< m
+  double inflow = 0.0;        ///< m/s, azimuth-mean Gaussian-averaged inflow (against the thrust)
+  double thrust_per_span = 0.0;  ///< N/m, dT/dr summed over the blades and azimuth
+};
+
 class ActuatorDiskSource final : public MomentumSource, public CoupledRotorSource {
  public:
   /// Throws std::invalid_argument naming the rotor and the bad value.
@@ -54,6 +63,8 @@ class ActuatorDiskSource final : public MomentumSource, public CoupledRotorSourc
   /// Per-bin Gaussian-averaged inflow (m/s, against the thrust) of the last call,
   /// annulus-major: [j * azimuth_stations + k].
   const std::vector<double>& bin_inflow() const { return m_bin_inflow; }
+  /// The radial distribution of the last call, root to tip (radial_stations annuli).
+  const std::vector<DiskAnnulus>& annuli() const { return m_annuli; }
 
  private:
   void warn(const std::string& message);
@@ -63,6 +74,7 @@ class ActuatorDiskSource final : public MomentumSource, public CoupledRotorSourc
   double m_time = 0.0;
   RotorLoads m_loads;
   std::vector<double> m_bin_inflow;
+  std::vector<DiskAnnulus> m_annuli;
   bool m_warned_empty = false;
 };
 

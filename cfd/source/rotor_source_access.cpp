@@ -16,6 +16,17 @@ const RotorLoads* rotor_loads(const MomentumSource& source) {
   return nullptr;
 }
 
+std::string format_radial_csv(const MomentumSource& source) {
+  const auto* d = dynamic_cast<const ActuatorDiskSource*>(&source);
+  if (!d) return {};
+  std::string csv = fmt::format("# rotor {} at t = {:.6g} s; inflow against the thrust, Gaussian-averaged at the disk\n"
+                                "r_inner_m,r_outer_m,inflow_m_per_s,thrust_per_span_N_per_m\n",
+                                d->name(), d->loads().time);
+  for (const DiskAnnulus& a : d->annuli())
+    csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", a.r_inner, a.r_outer, a.inflow, a.thrust_per_span);
+  return csv;
+}
+
 void apply_rotor_states(std::span<const std::unique_ptr<MomentumSource>> sources,
                         const std::vector<protocol::RotorState>& states, double time) {
   for (const protocol::RotorState& state : states) {

@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "cfd/source/momentum_source.hpp"
@@ -54,6 +55,11 @@ std::vector<std::unique_ptr<MomentumSource>> make_rotor_sources(const casefile::
 /// The loads a rotor source computed at its last add_force_density (nullptr
 /// for a source that is not a rotor).
 const RotorLoads* rotor_loads(const MomentumSource& source);
+
+/// The radial distribution of an actuator disk as CSV (header + one line per
+/// annulus: r_inner_m, r_outer_m, inflow_m_per_s, thrust_per_span_N_per_m),
+/// or "" for a source that is not an actuator disk.
+std::string format_radial_csv(const MomentumSource& source);
 
 /// Hands each RotorState to the coupled source of the same name; throws if a
 /// state names no coupled source.

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--radial-stations", in.radial_stations)->capture_default_str();
   app.add_option("--azimuth-stations", in.azimuth_stations)->capture_default_str();
+  bool distribution = false;
+  app.add_flag("--distribution", distribution,
+               "annular model: print the radial table (r, induced velocity, dT/dr) as CSV after the summary");
   app.add_option("--solve-chord-for-ct", target_ct, "find the chord giving this CT and report it");
   CLI11_PARSE(app, argc, argv);
 
@@ -84,6 +87,12 @@ int main(int argc, char** argv) {
     fmt::print("T={:.6g} N Q={:.6g} N*m P={:.6g} W v_mean={:.5g} m/s v_momentum={:.5g} m/s\n", r.thrust, r.torque,
                r.power, r.mean_induced_velocity, std::sqrt(std::abs(r.thrust) / (2.0 * in.density * area)));
     fmt::print("ct={:.6g} cq={:.6g} (CT = T/(rho pi R^2 (Omega R)^2), rotorcraft definition)\n", r.ct, r.cq);
+    if (distribution) {
+      if (r.radius.empty()) throw std::invalid_argument("--distribution needs --inflow annular");
+      fmt::print("r_m,induced_velocity_m_per_s,thrust_per_span_N_per_m\n");
+      for (std::size_t i = 0; i < r.radius.size(); ++i)
+        fmt::print("{:.6g},{:.6g},{:.6g}\n", r.radius[i], r.induced_velocity[i], r.thrust_per_span[i]);
+    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "rotorship-bemt: {}\n", e.what());
     return 1;

@@ -77,6 +77,27 @@ TEST_CASE("actuator disk: the cell sum returns exactly the intended force", "[di
   // The rotorcraft CT definition.
   const double R = p.blade.radius;
   CHECK(disk.loads().ct == Approx(disk.loads().thrust / (1.225 * pi * R * R * std::pow(33.0 * R, 2))).epsilon(1e-14));
+  // The radial distribution integrates back to the thrust, and each annulus's
+  // inflow is the azimuth mean of its bins (the area-weighted mean of those is
+  // the disk's mean inflow).
+  REQUIRE(disk.annuli().size() == static_cast<std::size_t>(p.radial_stations));
+  double t_sum = 0.0, v_area = 0.0;
+  for (std::size_t j = 0; j < disk.annuli().size(); ++j) {
+    const DiskAnnulus& a = disk.annuli()[j];
+    CHECK(a.r_outer - a.r_inner == Approx(R / p.radial_stations).epsilon(1e-14));
+    t_sum += a.thrust_per_span * (a.r_outer - a.r_inner);
+    v_area += a.inflow * (a.r_outer * a.r_outer - a.r_inner * a.r_inner) / (R * R);
+    double bins = 0.0;
+    for (int k = 0; k < p.azimuth_stations; ++k)
+      bins += disk.bin_inflow()[j * static_cast<std::size_t>(p.azimuth_stations) + static_cast<std::size_t>(k)];
+    CHECK(a.inflow == Approx(bins / p.azimuth_stations).epsilon(1e-12));
+  }
+  CHECK(t_sum == Approx(disk.loads().thrust).epsilon(1e-12));
+  CHECK(v_area == Approx(disk.loads().mean_inflow).epsilon(1e-12));
+  // Inside the root cut-out (1 m of 6.5 m: the first two annuli of 0.46 m) nothing is loaded.
+  CHECK(disk.annuli()[0].thrust_per_span == 0.0);
+  CHECK(disk.annuli()[1].thrust_per_span == 0.0);
+  CHECK(disk.annuli()[12].thrust_per_span > 0.0);  // inboard, 9 m/s of inflow gives negative lift here
 
   // Prescribed (tail-rotor) thrust, uniform per area: the sum is that thrust.
   p.loading = DiskLoading::uniform_thrust;
