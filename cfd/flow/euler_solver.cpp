@@ -48,6 +48,7 @@ EulerSolver::EulerSolver(const FvMesh& mesh, const parallel::Communicator& comm,
   m_u0.assign(no, Cons{});
   m_r.assign(no, Cons{});
   m_w.assign(nc, Prim{});
+  m_w_next.assign(nc, Prim{});
   m_grad.assign(nc, Gradient{});
   m_slot.assign(4 * no, Cons{});
   m_b_flux.assign(static_cast<std::size_t>(mesh.n_bfaces), Cons{});
@@ -209,7 +210,7 @@ void EulerSolver::inner_face_fluxes(Cons* r) {
       for (int q = 0; q < 5; ++q) out[q] = bt.f[q][i] * a;
       m_slot[sl[f]] = out;
       m_slot[sr[f]] = out;
-      m_face_speed[f] = bt.s[i] * a;
+      if (m_want_speed) m_face_speed[f] = bt.s[i] * a;
     }
     // Inner faces are sorted by their lower cell: every cell below the next
     // face's lower cell has all its fluxes (boundary ones came first), so
@@ -239,19 +240,20 @@ void EulerSolver::halo_face_fluxes() {
     Cons out;
     for (int q = 0; q < 5; ++q) out[q] = flux[q] * a;
     m_slot[sl < 0 ? sr : sl] = out;
-    m_face_speed[f] = s * a;
+    if (m_want_speed) m_face_speed[f] = s * a;
   }
 }
 
 void EulerSolver::boundary_fluxes(double t) {
   const double gamma = m_params.gas.gamma;
-  for (std::int32_t b = 0; b < m_mesh.n_bfaces; ++b) {
-    m_b_inside[b] = m_slot[m_mesh.bface_slot[b]];
-    const Prim& w = m_b_inside[b];
-    const Vec3& n = m_mesh.bface_normal[b];
-    const double un = w[1] * n[0] + w[2] * n[1] + w[3] * n[2];
-    m_face_speed[m_mesh.n_faces + b] = (std::abs(un) + std::sqrt(gamma * w[4] / w[0])) * m_mesh.bface_area[b];
-  }
+  for (std::int32_t b = 0; b < m_mesh.n_bfaces; ++b) m_b_inside[b] = m_slot[m_mesh.bface_slot[b]];
+  if (m_want_speed)
+    for (std::int32_t b = 0; b < m_mesh.n_bfaces; ++b) {
+      const Prim& w = m_b_inside[b];
+      const Vec3& n = m_mesh.bface_normal[b];
+      const double un = w[1] * n[0] + w[2] * n[1] + w[3] * n[2];
+      m_face_speed[m_mesh.n_faces + b] = (std::abs(un) + std::sqrt(gamma * w[4] / w[0])) * m_mesh.bface_area[b];
+    }
   for (std::size_t p = 0; p < m_mesh.patches.size(); ++p) {
     const Patch& pa = m_mesh.patches[p];
     const std::size_t n = static_cast<std::size_t>(pa.count);
@@ -265,7 +267,9 @@ void EulerSolver::boundary_fluxes(double t) {
 }
 
 // Gather per cell in slot order: dU/dt = -(1/V) sum_k sign_k F_k.
-void EulerSolver::gather(std::int32_t first, std::int32_t last, Cons* r) const {
+void EulerSolver::gather(std::int32_t first, std::int32_t last, Cons* r) {
+  const StageUpdate& su = m_update;
+  const Gas g = m_params.gas;
   for (std::int32_t c = first; c < last; ++c) {
     const auto& code = m_mesh.face_code[c];
     const Cons* fs = &m_slot[4 * static_cast<std::size_t>(c)];
@@ -279,7 +283,34 @@ void EulerSolver::gather(std::int32_t first, std::int32_t last, Cons* r) const {
       }
     }
     const double inv_v = m_inv_volume[c];
-    for (int q = 0; q < 5; ++q) r[c][q] = acc[q] * inv_v;
+    Cons rc;
+    for (int q = 0; q < 5; ++q) rc[q] = acc[q] * inv_v;
+    if (m_want_speed) {
+      // First stage: the cell's CFL-1 step dt_c = 2 V_c / sum_f s_f A_f and
+      // the density residual, summed in cell order.
+      double lam = 0.0;
+      for (int k = 0; k < 4; ++k) lam += m_face_speed[(code[k] > 0 ? code[k] : -code[k]) - 1];
+      m_dt_local = std::min(m_dt_local, 2.0 * m_mesh.volume[c] / lam);
+      m_r2_local += rc[0] * rc[0];
+    }
+    if (!su.fused) {
+      r[c] = rc;
+      continue;
+    }
+    // The stage's update (ssp_rk3.hpp) here, while the cell is in cache:
+    // U_s = a_s U0 + b_s (U_{s-1} + dt L), U_{s-1} in place in m_u; W(U_s)
+    // goes to m_w_next, as m_w still serves the neighbours' gradients.
+    Cons& u = m_u[c];
+    for (int q = 0; q < 5; ++q) u[q] = su.a * m_u0[c][q] + su.b * (u[q] + su.dt * rc[q]);
+    const Prim w = to_primitive(u, g);
+    if (!su.last) {
+      m_w_next[c] = w;
+    } else if (!(w[0] > 0.0) || !(w[4] > 0.0) || !std::isfinite(w[1] + w[2] + w[3])) [[unlikely]] {
+      if (m_update.bad < 0) {
+        m_update.bad = c;
+        m_update.wb = w;
+      }
+    }
   }
 }
 
@@ -365,22 +396,20 @@ StepInfo EulerSolver::step(double dt_limit) {
   for (int s = 0; s < SspRk3::stages; ++s) {
     const double ts = m_time + SspRk3::c[s] * dt;
     const Cons* u_prev = s == 0 ? m_u0.data() : m_u.data();
+    const double a = SspRk3::a[s], b = SspRk3::b[s];
+    // Stages after the first know dt: the gather then updates each cell as
+    // soon as its residual is summed, with no pass over m_r. Sources add to
+    // the residual after the gather, so not with them.
+    const bool fused = s > 0 && m_sources.empty();
+    m_update = StageUpdate{fused, s + 1 == SspRk3::stages, a, b, dt, -1, Prim{}};
+    m_want_speed = s == 0;  // the time step needs the first stage's wave speeds only
+    m_dt_local = std::numeric_limits<double>::infinity();
+    m_r2_local = 0.0;
     residual(u_prev, ts, m_r.data(), s > 0);
     if (s == 0) {
-      // Time step from the flux's wave speeds: dt_c = 2 V_c / sum_f s_f A_f.
-      double local = std::numeric_limits<double>::infinity();
-      double r2 = 0.0;
-      for (std::int32_t c = 0; c < n; ++c) {
-        double lam = 0.0;
-        for (int k = 0; k < 4; ++k) {
-          const std::int32_t fc = m_mesh.face_code[c][k];
-          lam += m_face_speed[(fc > 0 ? fc : -fc) - 1];
-        }
-        local = std::min(local, 2.0 * m_mesh.volume[c] / lam);
-        r2 += m_r[c][0] * m_r[c][0];
-      }
+      // Time step from the flux's wave speeds (the gather's dt_c = 2 V_c / sum_f s_f A_f).
       // One collective for both: the smallest step, and the residual summed in rank order.
-      const std::array<double, 2> mine{local, r2};
+      const std::array<double, 2> mine{m_dt_local, m_r2_local};
       const std::vector<double> all = m_comm.all_gather(mine);
       double dt_cfl1 = all[0], total = 0.0;
       for (int rk = 0; rk < m_comm.size(); ++rk) {
@@ -395,9 +424,15 @@ StepInfo EulerSolver::step(double dt_limit) {
     }
     // Update, and the next stage's primitives with it (after the last stage:
     // the positivity check, on the same W).
-    const double a = SspRk3::a[s], b = SspRk3::b[s];
     const Gas g = m_params.gas;
-    if (s + 1 < SspRk3::stages) {
+    if (fused) {
+      if (s + 1 < SspRk3::stages) {
+        std::swap(m_w, m_w_next);
+      } else if (m_update.bad >= 0) {
+        bad = m_update.bad;
+        wb = m_update.wb;
+      }
+    } else if (s + 1 < SspRk3::stages) {
       for (std::int32_t c = 0; c < n; ++c) {
         for (int q = 0; q < 5; ++q) m_u[c][q] = a * m_u0[c][q] + b * (u_prev[c][q] + dt * m_r[c][q]);
         m_w[c] = to_primitive(m_u[c], g);
@@ -485,7 +520,7 @@ Cons EulerSolver::source_input() const {
 
 std::size_t EulerSolver::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return m_mesh.bytes() + b(m_u) + b(m_u0) + b(m_r) + b(m_w) + b(m_grad) + b(m_slot) + b(m_face_speed) +
+  return m_mesh.bytes() + b(m_u) + b(m_u0) + b(m_r) + b(m_w) + b(m_w_next) + b(m_grad) + b(m_slot) + b(m_face_speed) +
          b(m_b_inside) + b(m_b_ghost) + b(m_b_flux) + b(m_eps2_factor) + b(m_inv_volume) + b(m_src_velocity) + b(m_src_force) + b(m_src_density);
 }
 

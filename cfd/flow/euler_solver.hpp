@@ -107,7 +107,8 @@ class EulerSolver {
   void inner_face_fluxes(Cons* r);
   void halo_face_fluxes();
   void boundary_fluxes(double t);
-  void gather(std::int32_t first, std::int32_t last, Cons* r) const;
+  /// Into r, or (m_update.fused) the stage's update of U and W directly.
+  void gather(std::int32_t first, std::int32_t last, Cons* r);
   /// primitive_ready: m_w of the owned cells already holds W(u).
   void residual(const Cons* u, double t, Cons* r, bool primitive_ready);
   void apply_sources(double t, Cons* r);
@@ -123,6 +124,7 @@ class EulerSolver {
 
   std::vector<Cons> m_u, m_u0, m_r;
   std::vector<Prim> m_w;          ///< all local cells
+  std::vector<Prim> m_w_next;     ///< W of the next stage while the fused update writes it
   std::vector<Gradient> m_grad;   ///< all local cells
   /// Per owned-cell face slot (4 c + k): the reconstructed state there, then,
   /// once that face's flux is computed, the flux times the area (left to right).
@@ -132,6 +134,17 @@ class EulerSolver {
   std::vector<Cons> m_b_flux;  ///< boundary faces, out of the domain, times area
   std::vector<double> m_eps2_factor;  ///< K^3 V_c
   std::vector<double> m_inv_volume;   ///< 1 / V_c
+  /// The SSP-RK3 stage's update as the gather applies it.
+  struct StageUpdate {
+    bool fused = false;  ///< the gather updates m_u and m_w_next rather than writing r
+    bool last = false;   ///< last stage: check the state instead of storing W
+    double a = 0.0, b = 0.0, dt = 0.0;
+    std::int32_t bad = -1;  ///< first cell whose updated state is not admissible
+    Prim wb{};
+  };
+  StageUpdate m_update;
+  double m_dt_local = 0.0, m_r2_local = 0.0;  ///< first stage: min_c dt_c and sum_c (drho/dt)^2
+  bool m_want_speed = true;           ///< store s_f A_f (wanted in the first stage, for the time step)
   std::vector<Vec3> m_src_velocity, m_src_force;
   std::vector<double> m_src_density;
   Cons m_outflow_stage{}, m_outflow{};
