@@ -127,16 +127,22 @@ int main(int argc, char** argv) {
       });
       solver.step();  // warm-up
       const long rss1 = rss_kib();
-      std::vector<double> t, cpu;
+      std::vector<double> t, cpu, wait;
       for (int s = 0; s < steps; ++s) {
         comm.barrier();
-        const double t0 = MPI_Wtime(), c0 = cpu_seconds();
+        const double t0 = MPI_Wtime(), c0 = cpu_seconds(), w0 = solver.communication_wait_seconds();
         solver.step();
         t.push_back(MPI_Wtime() - t0);
         cpu.push_back(cpu_seconds() - c0);
+        wait.push_back(solver.communication_wait_seconds() - w0);
       }
       std::sort(t.begin(), t.end());
       std::sort(cpu.begin(), cpu.end());
+      std::sort(wait.begin(), wait.end());
+      // Time in halo-exchange ends and collectives (waiting for the other
+      // ranks), median step, the largest over ranks: a parallel loss that
+      // is synchronisation, not a slower sweep.
+      const double wait_median = comm.max(wait[wait.size() / 2]);
       const double median = t[t.size() / 2];
       const double cpu_median = comm.max(cpu[cpu.size() / 2]);
       const double cells = static_cast<double>(fvm.global_cells);
@@ -150,9 +156,10 @@ int main(int argc, char** argv) {
       if (comm.is_root())
         std::printf(
             "cells=%.0f ranks=%d cell_steps_per_s_per_core=%.4g bytes_per_cell=%.0f triad_GBps=%.2f "
-            "(median of %d steps %.4f s wall, %.4f s CPU: %.4g cell-steps per CPU-second per core; "
+            "(median of %d steps %.4f s wall, %.4f s CPU, %.4f s in halo ends and collectives: "
+            "%.4g cell-steps per CPU-second per core; "
             "rss_growth_bytes_per_cell=%.0f; imbalance=%.4f; totals rho %.17g rhoE %.17g)\n",
-            cells, comm.size(), cells / median / comm.size(), bytes / cells, triad, steps, median, cpu_median,
+            cells, comm.size(), cells / median / comm.size(), bytes / cells, triad, steps, median, cpu_median, wait_median,
             cells / cpu_median / comm.size(), rss / cells, imbalance, tot[0], tot[4]);
       std::fflush(stdout);
     }

@@ -1,6 +1,7 @@
 #include "euler_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -321,7 +322,7 @@ void EulerSolver::residual(const Cons* u, double t, Cons* r, bool primitive_read
   m.halo.begin(reinterpret_cast<double*>(m_w.data()), 5, k_tag_w);
   boundary_ghosts_first_order(t);
   if (second) gradients(0, m.n_inner_cells, false);
-  m.halo.end();
+  timed_wait([&] { m.halo.end(); });
   if (second) {
     gradients(m.n_inner_cells, m.n_owned, false);
     m.halo.begin(reinterpret_cast<double*>(m_grad.data()), 15, k_tag_grad);
@@ -332,7 +333,7 @@ void EulerSolver::residual(const Cons* u, double t, Cons* r, bool primitive_read
   // ghost neighbour as soon as all their faces are done.
   boundary_fluxes(t);
   inner_face_fluxes(r);
-  if (second) m.halo.end();
+  if (second) timed_wait([&] { m.halo.end(); });
   halo_face_fluxes();
   gather(m.n_inner_cells, m.n_owned, r);
   // Ledger: flux out through the boundary.
@@ -410,7 +411,8 @@ StepInfo EulerSolver::step(double dt_limit) {
       // Time step from the flux's wave speeds (the gather's dt_c = 2 V_c / sum_f s_f A_f).
       // One collective for both: the smallest step, and the residual summed in rank order.
       const std::array<double, 2> mine{m_dt_local, m_r2_local};
-      const std::vector<double> all = m_comm.all_gather(mine);
+      std::vector<double> all;
+      timed_wait([&] { all = m_comm.all_gather(mine); });
       double dt_cfl1 = all[0], total = 0.0;
       for (int rk = 0; rk < m_comm.size(); ++rk) {
         dt_cfl1 = std::min(dt_cfl1, all[2 * static_cast<std::size_t>(rk)]);
@@ -460,8 +462,16 @@ StepInfo EulerSolver::step(double dt_limit) {
   return info;
 }
 
+template <class F>
+void EulerSolver::timed_wait(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  m_wait_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void EulerSolver::check_positivity(std::int32_t bad, const Prim& wb) {
-  const int first_bad_rank = m_comm.min(bad >= 0 ? m_comm.rank() : m_comm.size());
+  int first_bad_rank = 0;
+  timed_wait([&] { first_bad_rank = m_comm.min(bad >= 0 ? m_comm.rank() : m_comm.size()); });
   if (first_bad_rank == m_comm.size()) return;
   std::string msg;
   if (m_comm.rank() == first_bad_rank) {

@@ -99,7 +99,15 @@ class EulerSolver {
 
   std::size_t bytes() const;
 
+  /// Wall seconds step() has spent in halo-exchange ends and collectives
+  /// (mostly waiting for the other ranks), since construction: tells a
+  /// synchronisation loss from a slower sweep in a parallel benchmark.
+  double communication_wait_seconds() const { return m_wait_s; }
+
  private:
+  /// f(), its wall time added to m_wait_s.
+  template <class F>
+  void timed_wait(F&& f);
   void compute_primitive(const Cons* u);
   void boundary_ghosts_first_order(double t);
   void gradients(std::int32_t first, std::int32_t last, bool store_all);
@@ -149,6 +157,7 @@ class EulerSolver {
   std::vector<double> m_src_density;
   Cons m_outflow_stage{}, m_outflow{};
   Cons m_source_stage{}, m_source{};
+  double m_wait_s = 0.0;
   double m_time = 0.0, m_time0 = 0.0;
   std::int64_t m_step = 0, m_step0 = 0;
 };
