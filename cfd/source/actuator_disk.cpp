@@ -96,7 +96,10 @@ void ActuatorDiskSource::add_force_density(const CellView& cells, std::span<Vec3
   //    [sum gV, sum gV rho, sum gV u (3)], then over all ranks.
   std::vector<int> cell_bin(n, -1);
   std::vector<double> cell_g(n, 0.0);
-  std::vector<double> sums(static_cast<std::size_t>(nbins) * 5, 0.0);
+  // On the first call two more entries carry the disk cells' volume and count
+  // (the mesh size there, for the bin-width check below).
+  const bool check_bins = !m_checked_bin_width;
+  std::vector<double> sums(static_cast<std::size_t>(nbins) * 5 + (check_bins ? 2 : 0), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const LocalCoordinates l = m_frame.local(cells.centroid[i]);
     if (l.r > R || std::abs(l.z) > kCutoffWidths * eps) continue;
@@ -111,8 +114,24 @@ void ActuatorDiskSource::add_force_density(const CellView& cells, std::span<Vec3
     s[0] += gv;
     s[1] += gv * cells.density[i];
     for (int c = 0; c < 3; ++c) s[2 + c] += gv * cells.velocity[i][static_cast<std::size_t>(c)];
+    if (check_bins) {
+      sums[static_cast<std::size_t>(nbins) * 5] += cells.volume[i];
+      sums[static_cast<std::size_t>(nbins) * 5 + 1] += 1.0;
+    }
   }
   if (cells.sum_over_ranks) cells.sum_over_ranks(std::span<double>(sums));
+  if (check_bins) {
+    m_checked_bin_width = true;
+    const double count = sums[static_cast<std::size_t>(nbins) * 5 + 1];
+    // Edge of the regular tetrahedron of the mean volume, V = a^3 / (6 sqrt 2).
+    const double h = count > 0.0 ? std::cbrt(6.0 * std::sqrt(2.0) * sums[static_cast<std::size_t>(nbins) * 5] / count) : 0.0;
+    if (dr_bin < 0.5 * h)
+      warn(fmt::format(
+          "actuator disk '{}': radial bins of {:.3g} m against cells of about {:.3g} m at the disk (tetrahedron edge "
+          "of the mean volume): the outer bin reads the slipstream edge as the mesh smears it and takes extra load "
+          "(cases/hover-rotor/README.md); use at most {} radial stations or refine the mesh",
+          p.name, dr_bin, h, std::max(1, static_cast<int>(R / h))));
+  }
 
   // 2. Velocity and density of each bin; an empty bin takes its annulus's, then the disk's.
   double disk[5] = {0, 0, 0, 0, 0};

@@ -76,6 +76,7 @@ class ActuatorDiskSource final : public MomentumSource, public CoupledRotorSourc
   std::vector<double> m_bin_inflow;
   std::vector<DiskAnnulus> m_annuli;
   bool m_warned_empty = false;
+  bool m_checked_bin_width = false;
 };
 
 }  // namespace rotorship::cfd::source

@@ -119,14 +119,22 @@ TEST_CASE("actuator disk: a mesh too coarse for the bins keeps the force exact a
   BoxCells cells = disk_box(6, 3);  // h = 2.7 m against 0.5 m annuli
   for (auto& u : cells.velocity) u = {0.0, 0.0, 9.0};
   ActuatorDiskParams p = table1_disk();
-  std::string warning;
-  p.warn = [&](std::string_view w) { warning = std::string(w); };
+  std::vector<std::string> warnings;
+  p.warn = [&](std::string_view w) { warnings.emplace_back(w); };
   ActuatorDiskSource disk(p);
   std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
   disk.add_force_density(cells.view(), f);
   CHECK(-force_sum(cells, f)[2] == Approx(-disk.loads().thrust).epsilon(1e-12));
-  CHECK(warning.find("load bins") != std::string::npos);
-  CHECK(warning.find("hold no cell centre") != std::string::npos);
+  REQUIRE(warnings.size() == 2);
+  // Bins of 0.5 m against Kuhn tets of a 2.67 x 2.67 x 2.33 m box cell (mean
+  // volume / 6 = 2.76 m^3 -> regular-tet edge 2.86 m): R / h = 2.4, so at most 2 stations.
+  CHECK(warnings[0].find("radial bins of 0.5 m") != std::string::npos);
+  CHECK(warnings[0].find("use at most 2 radial stations") != std::string::npos);
+  CHECK(warnings[1].find("load bins") != std::string::npos);
+  CHECK(warnings[1].find("hold no cell centre") != std::string::npos);
+  // Each is given once, not every step.
+  disk.add_force_density(cells.view(), f);
+  CHECK(warnings.size() == 2);
 }
 
 TEST_CASE("actuator disk: Gaussian-averaged inflow is the mid-plane value of a flow that varies through the layer",
