@@ -125,7 +125,8 @@ void ActuatorDiskSource::add_force_density(const CellView& cells, std::span<Vec3
     const double count = sums[static_cast<std::size_t>(nbins) * 5 + 1];
     // Edge of the regular tetrahedron of the mean volume, V = a^3 / (6 sqrt 2).
     const double h = count > 0.0 ? std::cbrt(6.0 * std::sqrt(2.0) * sums[static_cast<std::size_t>(nbins) * 5] / count) : 0.0;
-    if (dr_bin < 0.5 * h)
+    // Only a blade-element disk's load follows the inflow it reads; a prescribed thrust does not.
+    if (p.loading == DiskLoading::blade_element && dr_bin < 0.5 * h)
       warn(fmt::format(
           "actuator disk '{}': radial bins of {:.3g} m against cells of about {:.3g} m at the disk (tetrahedron edge "
           "of the mean volume): the outer bin reads the slipstream edge as the mesh smears it and takes extra load "
