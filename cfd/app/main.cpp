@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -31,6 +30,7 @@
 #include "coupling/case/case_file.hpp"
 #ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
 #include "cfd/source/rotor_sources.hpp"
+#include "coupling/protocol/atomic_file.hpp"
 #endif
 #ifdef ROTORSHIP_HAVE_AIRWAKE
 #include "coupling/airwake/airwake_writer.hpp"
@@ -63,20 +63,13 @@ std::string hms(double seconds) {
 
 #ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
 // Each actuator disk's radial distribution (inflow, dT/dr) as of its last
-// update, to <out>/rotor_<name>_radial.csv, written whole then renamed so a
-// reader never sees half a file. Rank 0 only: the disk's sums are global.
+// update, to <out>/rotor_<name>_radial.csv, written atomically (the coupling
+// library's temporary-then-rename) so a reader never sees half a file. Rank 0
+// only: the disk's sums are global.
 void write_radial_distributions(const flow::EulerSolver& solver, const std::filesystem::path& out) {
   for (const auto& s : solver.sources()) {
     const std::string csv = source::format_radial_csv(*s);
-    if (csv.empty()) continue;
-    const std::filesystem::path path = out / ("rotor_" + s->name() + "_radial.csv");
-    const std::filesystem::path tmp = path.string() + ".tmp";
-    {
-      std::ofstream f(tmp);
-      f << csv;
-      if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    }
-    std::filesystem::rename(tmp, path);
+    if (!csv.empty()) protocol::write_file_atomic(out, "rotor_" + s->name() + "_radial.csv", csv);
   }
 }
 #endif
@@ -310,6 +303,9 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   }
   io::write_checkpoint(solver, out / "checkpoint");
   outputs(true);
+#ifdef ROTORSHIP_HAVE_ROTOR_SOURCES
+  if (comm.is_root()) write_radial_distributions(solver, out);  // the last step's, whatever progress_every
+#endif
 #ifdef ROTORSHIP_HAVE_AIRWAKE
   if (airwake_writer && airwake_writer->frame_count() > 0) {
     airwake_writer->close();
