@@ -95,5 +95,5 @@ TEST_CASE("climb-rotor cases read cleanly and carry the documented climbing roto
     CHECK(solve_bemt(in).ct == Approx(0.006532).epsilon(0.001));
     ++count;
   }
-  CHECK(count == 2);
+  CHECK(count == 3);
 }
