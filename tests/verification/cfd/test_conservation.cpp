@@ -63,8 +63,11 @@ TEST_CASE("Free stream is preserved to round-off on a randomly perturbed tet mes
   const double rho = 1.225, p = 101325.0;
   auto prob = test::make_problem(
       tm, sp, [&](const std::string& n) { return std::make_unique<bc::FarField>(n, sp.gas, rho, p, wind); }, comm);
+  // The far field's wind is horizontal (WindProfile has no vertical
+  // component), from 240 deg: it crosses the x and y faces obliquely, and the
+  // 20 % node perturbation tilts every face, so all three momentum components
+  // see non-zero face fluxes that must cancel.
   const Vec3 u = wind.velocity({0, 0, 0});
-  // A vertical velocity too, so the flow crosses every face obliquely.
   auto& s = *prob->solver;
   s.set_initial([&](const Vec3&) { return Prim{rho, u[0], u[1], u[2], p}; });
   const std::vector<Cons> u0(s.conserved().begin(), s.conserved().end());
@@ -133,7 +136,25 @@ TEST_CASE("A uniform force source adds its impulse to momentum and its work to e
     if ((x[0] - 0.5) * (x[0] - 0.5) + (x[1] - 0.5) * (x[1] - 0.5) + (x[2] - 0.5) * (x[2] - 0.5) < 0.09)
       v_src += prob->mesh.volume[c];
   }
-  for (int i = 0; i < 40; ++i) s.step();
+  // The source's work, f . u summed over the sphere's cells, added up here
+  // independently of the solver's own bookkeeping (trapezoid rule between each
+  // step's start and end; the solver evaluates f . u at its Runge-Kutta stages).
+  auto power = [&]() {
+    double pw = 0.0;
+    for (int c = 0; c < prob->mesh.n_owned; ++c) {
+      const auto& x = prob->mesh.centroid[c];
+      if ((x[0] - 0.5) * (x[0] - 0.5) + (x[1] - 0.5) * (x[1] - 0.5) + (x[2] - 0.5) * (x[2] - 0.5) >= 0.09) continue;
+      const Cons& q = s.conserved()[static_cast<std::size_t>(c)];
+      for (int d = 0; d < 3; ++d) pw += f[d] * q[1 + d] / q[0] * prob->mesh.volume[c];
+    }
+    return pw;
+  };
+  double work_expected = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const double p0 = power(), t_start = s.time();
+    s.step();
+    work_expected += 0.5 * (p0 + power()) * (s.time() - t_start);
+  }
   impulse_expected = f[2] * v_src * s.time();
   const Cons t1 = s.totals();
   const Cons out = s.boundary_outflow();
@@ -142,10 +163,13 @@ TEST_CASE("A uniform force source adds its impulse to momentum and its work to e
   REQUIRE(std::abs(t1[0] - t0[0]) / t0[0] < 1e-14);
   const double mscale = 1e5 * 6.0 * s.time();
   for (int d = 1; d <= 3; ++d) REQUIRE(std::abs(t1[d] - t0[d] + out[d] - src[d]) / mscale < 1e-13);
-  // Energy changes only by the work of the source.
-  REQUIRE(std::abs(src[4]) > 0.0);
+  // Energy changes only by the work of the source, and that work is f . u
+  // (eq. 3): the independent sum above agrees to the trapezoid rule's error.
+  // They agree to 9e-5 here (measured); 1e-3 fails a work of 0.5 f.u or
+  // f.(rho u) (20 % off at rho = 1.2) by orders of magnitude.
+  INFO("work: solver " << src[4] << " J, independent sum " << work_expected << " J");
   REQUIRE(std::abs(t1[4] - t0[4] - src[4]) / t0[4] < 1e-14);
-  REQUIRE(std::abs(t1[4] - t0[4]) / std::abs(src[4]) == Approx(1.0).epsilon(1e-9));
+  REQUIRE(src[4] == Approx(work_expected).epsilon(1e-3));
 }
 
 TEST_CASE("A positivity failure names rank, cell, position and state, and restores the step's start",
@@ -155,18 +179,23 @@ TEST_CASE("A positivity failure names rank, cell, position and state, and restor
   spec.nx = spec.ny = spec.nz = 4;
   const auto tm = mesh::make_box_mesh(spec);
   flow::SolverParams sp;
-  sp.fixed_dt = 1e-3;  // far above the stable step for a 100 m/s flow on 0.25 m cells at 1e5 Pa
+  // Above the stable step on these 0.25 m tets (c = 340 m/s, pulse up to
+  // 23 m/s): the instability grows for five steps and fails at the sixth
+  // (measured), so the restore is checked away from the initial state.
+  sp.fixed_dt = 2e-4;
   auto prob = test::make_problem(
       tm, sp, [&](const std::string& n) { return std::make_unique<bc::SlipWall>(n, sp.gas); }, comm);
   auto& s = *prob->solver;
   s.set_initial(pulse);
-  const std::vector<Cons> u0(s.conserved().begin(), s.conserved().end());
+  // The state at the start of the step that fails: kept after every good step.
+  std::vector<Cons> u_start(s.conserved().begin(), s.conserved().end());
   bool thrown = false;
   std::int64_t good_steps = 0;
   try {
     for (int i = 0; i < 100; ++i) {
       s.step();
       ++good_steps;
+      u_start.assign(s.conserved().begin(), s.conserved().end());
     }
   } catch (const flow::PositivityError& e) {
     thrown = true;
@@ -179,8 +208,8 @@ TEST_CASE("A positivity failure names rank, cell, position and state, and restor
   REQUIRE(thrown);
   s.restore_previous_step();
   REQUIRE(s.step_count() == good_steps);
-  REQUIRE(s.time() == Approx(good_steps * 1e-3).epsilon(1e-12));
+  REQUIRE(s.time() == Approx(good_steps * sp.fixed_dt).epsilon(1e-12));
   for (const auto& u : s.conserved()) REQUIRE(flow::to_primitive(u, sp.gas)[0] > 0.0);
-  if (good_steps == 0)
-    for (std::size_t c = 0; c < u0.size(); ++c) REQUIRE(s.conserved()[c] == u0[c]);
+  REQUIRE(good_steps > 0);  // the failure is not at the first step, so restoring is not trivially the initial state
+  for (std::size_t c = 0; c < u_start.size(); ++c) REQUIRE(s.conserved()[c] == u_start[c]);
 }
