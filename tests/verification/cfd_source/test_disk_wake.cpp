@@ -1,11 +1,11 @@
 // A uniform-load actuator disk (paper eq. 5, prescribed thrust) in the
 // rotorship Euler solver: momentum theory for a rotor in axial flow V,
 //   T = 2 rho A (V + v) v,   far-wake velocity V + 2 v   (Leishman ch. 2.8),
-// is what the discrete sources must give. The test measures, on a coarse and
-// a finer mesh, (1) the induced velocity at the disk (the disk's own
-// Gaussian-averaged inflow) against v, and (2) the mean velocity increment
-// over the far-wake cross-section, mass-flux weighted through the
-// slipstream, against 2 v.
+// is what the discrete sources must give. The test measures, on one mesh
+// (3 cells per radius), (1) the momentum the disk gives the air against
+// T t, (2) the induced velocity at the disk (the disk's own Gaussian-averaged
+// inflow) against v, and (3) the volume-weighted mean velocity increment
+// over the far-wake slipstream's core (r < R/2) against 2 v.
 //
 // Sizes chosen to run in about 35 s of CPU (20.7k cells, 0.35 s simulated): R = 1 m, V = 20 m/s, v = 5 m/s; the speed
 // of sound lowered to 107 m/s (p = 10 kPa) so the explicit step is 3x
@@ -49,7 +49,9 @@ struct MpiSession {
 struct WakeResult {
   double disk_inflow = 0.0;   // m/s, Gaussian-averaged at the disk, minus V
   double wake_increment = 0.0;  // m/s, far-wake slipstream velocity minus V
-  double thrust = 0.0;
+  double thrust = 0.0;          // N, prescribed
+  double air_impulse = 0.0;     // N s, x momentum the sources put into the air
+  double time = 0.0;            // s
   long cells = 0;
 };
 
@@ -122,7 +124,9 @@ WakeResult run_wake(int cells_per_radius, double end_time) {
   for (int b = 0; b < 3 * dp.azimuth_stations; ++b) inner += disk->bin_inflow()[static_cast<std::size_t>(b)];
   inner /= 3 * dp.azimuth_stations;
   out.disk_inflow = inner - V;
-  out.thrust = disk->loads().thrust;
+  out.thrust = thrust;
+  out.air_impulse = solver.source_input()[1];
+  out.time = solver.time();
   out.cells = static_cast<long>(fv.n_owned);
   return out;
 }
@@ -135,12 +139,16 @@ TEST_CASE("uniform-load actuator disk in a box: induced velocity and far wake ag
   const WakeResult coarse = run_wake(3, 0.35);
   std::printf("disk wake, %ld cells: disk inflow %.3f m/s (v = %.3f), far-wake increment %.3f m/s (2v = %.3f)\n",
               coarse.cells, coarse.disk_inflow, v, coarse.wake_increment, 2.0 * v);
-  CHECK(coarse.thrust == Approx(2.0 * 1.225 * pi * 25.0 * 5.0).epsilon(1e-12));
+  // The discrete sources give the air exactly the prescribed thrust (the
+  // disk renormalises its kernel over the cells): T t to round-off.
+  CHECK(coarse.air_impulse == Approx(coarse.thrust * coarse.time).epsilon(1e-10));
   // 3 cells per radius, a disk 1.5 cells thick, the box only 2 R to the side:
-  // measured -4.7 % (disk) and -4.5 % (wake) here (the scheme smears the
-  // slipstream and the disk's rim; the far-field sides are close). 10 % holds
-  // that with room for the partition-independent round-off, and fails for a
-  // force off by its own size's 10 % or a cell-centre inflow read inside the layer.
-  CHECK(coarse.disk_inflow == Approx(v).epsilon(0.10));
-  CHECK(coarse.wake_increment == Approx(2.0 * v).epsilon(0.10));
+  // measured -4.7 % (disk) and -4.5 % (wake) against momentum theory (the
+  // scheme smears the slipstream and the disk's rim; the far-field sides are
+  // close). The band is the measured bias +- 3 %: a thrust 10 % off moves v by
+  // 8 % ((V + v) v = 1.1 (V + v0) v0 gives v = 5.41 m/s), outside it on
+  // either side, and so is a cell-centre inflow read inside the one layer.
+  const double disk_bias = 0.953, wake_bias = 0.955;  // measured, 20.7k cells
+  CHECK(coarse.disk_inflow == Approx(disk_bias * v).epsilon(0.03));
+  CHECK(coarse.wake_increment == Approx(wake_bias * 2.0 * v).epsilon(0.03));
 }
