@@ -104,7 +104,12 @@ TEST_CASE("BEMT annular: each annulus satisfies momentum theory, dT = 4 pi rho r
   CHECK(r.mean_induced_velocity > 0.9 * v_mom);
 }
 
-TEST_CASE("BEMT reproduces the paper's BET CT = 0.00387 (Table 1) with the documented rotor", "[bemt][table1]") {
+TEST_CASE("The documented Table 1 rotor still gives the BET CT its chord was fitted to; a symmetric section cannot",
+          "[bemt][table1]") {
+  // A calibration regression, not a verification: the 1.003 m chord was
+  // solved for CT = 0.00387 with this BEMT, so this only catches a change in
+  // the BEMT or in the documented rotor. The BEMT itself is verified by the
+  // closed-form cases above.
   const BemtResult r = solve_bemt(table1_rotor());
   CHECK(r.ct == Approx(0.00387).epsilon(0.002));
   // The symmetric-section bound the issue warns about: alpha0 = 0 cannot pass theta^2 ~ 0.00274.

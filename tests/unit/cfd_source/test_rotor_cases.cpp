@@ -16,6 +16,7 @@
 #include "cfd/source/rotor_sources.hpp"
 #include "coupling/case/case_file.hpp"
 #include "coupling/case/common_keys.hpp"
+#include "coupling/units/units.hpp"
 
 using namespace rotorship;
 using namespace rotorship::cfd::source;
@@ -67,6 +68,8 @@ TEST_CASE("rotor cases read cleanly and carry the documented Table 1 rotor", "[c
       const casefile::CaseFile c = casefile::CaseFile::load(e.path(), rotor_case_schema());
       BemtInput in = only_disk(c).bemt;
       in.radial_stations = 200;
+      // Every case carries the rotor whose chord was fitted to the paper's
+      // BET value (cases/hover-rotor/README.md): a consistency check.
       CHECK(solve_bemt(in).ct == Approx(0.00387).epsilon(0.002));
       ++count;
     }
@@ -92,6 +95,14 @@ TEST_CASE("climb-rotor cases read cleanly and carry the documented climbing roto
     in.axial_velocity = c.quantity("wind.speed");
     in.radial_stations = 100;
     CHECK(in.axial_velocity == Approx(20.0));
+    // The documented keys themselves (README.md there) ...
+    CHECK(in.blade.chord == Approx(1.003));
+    CHECK(in.blade.collective == Approx(10.0 * units::deg));
+    CHECK(in.blade.twist == Approx(-16.0 * units::deg));
+    // ... and, as a consistency check that every mesh size carries the same
+    // whole rotor (airfoil, tip loss, speed too), the CT rotorship-bemt gave
+    // for it when the case was written (README.md there): a regression
+    // baseline, not a verification of the BEMT.
     CHECK(solve_bemt(in).ct == Approx(0.006532).epsilon(0.001));
     ++count;
   }
