@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end run of rotorship-cfd on 2 ranks: the tiny hangar case to 0.3 s,
-# then a run stopped half way and restarted from its checkpoint, whose final
+# whose probes must read the 16 kt free stream upstream and the hangar's wake
+# behind it, then a run stopped half way and restarted from its checkpoint, whose final
 # checkpoint (clock and state of every cell) must equal the uninterrupted run's byte for byte. Usage: run_hangar_tiny.sh MPIEXEC... -- EXE CASE WORKDIR
 set -euo pipefail
 mpi=()
@@ -19,6 +20,21 @@ ls "$work"/run/snapshots/*.pvtu > /dev/null
 ls "$work"/run/slices/centre_plane_*.csv > /dev/null
 # The final probe row of the uninterrupted run.
 tail -1 "$work/run/probes.csv" > "$work/final_row.csv"
+# What the flow must show at 0.3 s. Upstream, 64 m before the hangar's face:
+# the free stream, 16 kt = 8.2311 m/s toward +y, within 2 % (the hangar's
+# blockage there is 0.8 % on this mesh), with the cross components under 3 %
+# of it (measured 1.4 % and 0.5 %: the impulsive start's transient). Behind the hangar (which spans y = -36.6 to 0 m): slower the closer
+# (50 ft point below the 100 ft point), both below 97 % of the upstream speed
+# (measured 5.97 and 7.38 m/s against 8.17).
+{ head -1 "$work/run/probes.csv"; cat "$work/final_row.csv"; } | awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  { u = $col["upstream_u_mps"]; v = $col["upstream_v_mps"]; w = $col["upstream_w_mps"]
+    v50 = $col["hover_50ft_v_mps"]; v100 = $col["hover_100ft_v_mps"]
+    printf "probes at t = %s s: upstream (%.3f, %.3f, %.3f) m/s, hover_100ft v %.3f, hover_50ft v %.3f\n", $col["time_s"], u, v, w, v100, v50
+    ok = 1
+    if (v < 0.98 * 8.2311 || v > 1.02 * 8.2311) { print "upstream v is not the 16 kt free stream"; ok = 0 }
+    if (u * u > (0.03 * 8.2311) ^ 2 || w * w > (0.03 * 8.2311) ^ 2) { print "upstream cross flow above 3 %"; ok = 0 }
+    if (!(v50 < v100 && v100 < 0.97 * v)) { print "the hangar wake is missing: expected v(50 ft) < v(100 ft) < 0.97 v(upstream)"; ok = 0 }
+    exit ok ? 0 : 1 }' || { echo "the tiny hangar's probes are wrong"; exit 1; }
 # Run a second time to half the steps (it checkpoints at its stop), restart from there.
 steps=$(awk '/^done:/ {print $3}' "$work/run.log" | tr -d ,)
 half=$((steps / 2))
