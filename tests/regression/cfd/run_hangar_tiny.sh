@@ -23,8 +23,9 @@ tail -1 "$work/run/probes.csv" > "$work/final_row.csv"
 # What the flow must show at 0.3 s. Upstream, 64 m before the hangar's face:
 # the free stream, 16 kt = 8.2311 m/s toward +y, within 2 % (the hangar's
 # blockage there is 0.8 % on this mesh), with the cross components under 3 %
-# of it (the impulsive start leaves a transient). Behind the hangar (which spans y = -36.6 to 0 m): slower the closer
-# (50 ft point below the 100 ft point), both below 97 % of the upstream speed
+# of it (the impulsive start leaves a transient). Behind the hangar (which
+# spans y = -36.6 to 0 m): slower the closer (50 ft point below the 100 ft
+# point), both below 97 % of the upstream speed
 # (two runs, whose meshes differ: 5.97 / 5.52 and 7.38 / 7.33 m/s against
 # 8.17 / 8.20; the cross components 1.4 / 0.7 %).
 { head -1 "$work/run/probes.csv"; cat "$work/final_row.csv"; } | awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
