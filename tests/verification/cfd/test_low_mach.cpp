@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "cfd/bc/far_field.hpp"
@@ -107,7 +108,20 @@ TEST_CASE("Low Mach: pressure fluctuations scale like M^2 with AUSM+-up's cut-of
   for (bool second : {false, true}) {
     const double r_hi = pressure_range(0.2, 0.2, second);
     const double r_lo = pressure_range(0.05, 0.05, second);
+    std::printf("low Mach, %s order: (p_max - p_min) / (rho u^2) = %.4f at M = 0.2, %.4f at M = 0.05\n",
+                second ? "second" : "first", r_hi, r_lo);
     INFO((second ? "second" : "first") << " order: scaled range at M=0.2: " << r_hi << ", at M=0.05: " << r_lo);
+    // Independent of M both ways (measured 1.13 first order, 1.06 second):
+    // an M-scaled dissipation would give about 4, a scheme damping the
+    // pressure more at low M well under 1.
     REQUIRE(r_lo / r_hi < 1.5);
+    REQUIRE(r_lo / r_hi > 1.0 / 1.5);
+    // And of the incompressible size. The block takes a quarter of the
+    // channel, so the gap's mean speed is at least u / 0.75 and Bernoulli from
+    // the stagnation point to the gap gives a range of at least
+    // (1/2) rho (u / 0.75)^2 = 0.889 rho u^2 (measured 2.3-3.5: the sharp
+    // corners accelerate the flow more).
+    REQUIRE(r_hi > 0.889);
+    REQUIRE(r_lo > 0.889);
   }
 }
