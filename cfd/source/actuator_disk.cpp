@@ -51,10 +51,11 @@ DiskIntegrals disk_discrete_integrals(const CellView& cells, const RotorFrame& f
     const LocalCoordinates l = frame.local(cells.centroid[i]);
     if (l.r > radius || std::abs(l.z) > kCutoffWidths * eps) continue;
     const double g = std::exp(-(l.z / eps) * (l.z / eps));
+    sums[0] += cells.volume[i];
     sums[1] += g * cells.volume[i];
   }
   if (cells.sum_over_ranks) cells.sum_over_ranks(std::span<double>(sums, 2));
-  return {sums[1] / (eps * std::sqrt(pi)), sums[1]};
+  return {sums[0] / (2.0 * kCutoffWidths * eps), sums[1]};
 }
 
 ActuatorDiskSource::ActuatorDiskSource(ActuatorDiskParams params)

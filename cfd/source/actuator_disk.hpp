@@ -27,9 +27,10 @@
 
 namespace rotorship::cfd::source {
 
-/// Discrete integrals of the disk kernel over the cells (tests, mesh checks):
-///   area   = sum_{r<=R} exp(-(z/eps)^2) V_i / (eps sqrt(pi))   -> pi R^2
-///   volume = sum_{r<=R} exp(-(z/eps)^2) V_i                   -> pi R^2 eps sqrt(pi)
+/// Discrete integrals over the cells the disk loads (r <= R, |z| <= 3 eps),
+/// for tests and mesh checks; two independent sums:
+///   area   = sum V_i / (6 eps)                 -> pi R^2  (the cells' selection alone)
+///   volume = sum exp(-(z/eps)^2) V_i           -> pi R^2 eps sqrt(pi) erf(3)  (and the kernel)
 struct DiskIntegrals {
   double area = 0.0;
   double volume = 0.0;

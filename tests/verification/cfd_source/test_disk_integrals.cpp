@@ -1,7 +1,8 @@
 // The actuator disk's discrete kernel integrals converge to the continuous
-// ones under mesh refinement (after AMR-Wind's test_disk_functions):
-//   area   = sum_{r<=R} exp(-(z/eps)^2) V_i / (eps sqrt(pi))  -> pi R^2
-//   volume = sum_{r<=R} exp(-(z/eps)^2) V_i                   -> pi R^2 eps sqrt(pi) erf(3)
+// ones under mesh refinement (after AMR-Wind's test_disk_functions), over the
+// cells the disk loads (r <= R, |z| <= 3 eps):
+//   area   = sum V_i / (6 eps)                -> pi R^2 (the radial and axial cut alone)
+//   volume = sum exp(-(z/eps)^2) V_i          -> pi R^2 eps sqrt(pi) erf(3)
 // (erf(3): the kernel is cut at |z| = 3 eps). Measured on three box meshes;
 // the error is dominated by the disk's rim (cells cut by r = R), O(h) in the
 // worst case, faster where rim errors cancel. Asserted: a rate above 1 and
@@ -35,7 +36,7 @@ TEST_CASE("actuator disk: discrete area and volume integrals converge to pi R^2 
     const auto cells = testing::make_box_cells(s);
     const DiskIntegrals d = disk_discrete_integrals(cells.view(), frame, R, eps);
     h.push_back(2.4 / s.nx);
-    e_area.push_back(std::abs(d.area / std::erf(3.0) / area_exact - 1.0));
+    e_area.push_back(std::abs(d.area / area_exact - 1.0));
     e_volume.push_back(std::abs(d.volume / volume_exact - 1.0));
     std::printf("disk integrals: h = %.4f m, cells %zu: area error %.3e, volume error %.3e\n", h.back(), cells.size(),
                 e_area.back(), e_volume.back());
@@ -51,7 +52,8 @@ TEST_CASE("actuator disk: discrete area and volume integrals converge to pi R^2 
     const double k = static_cast<double>(m + 1);
     return (k * sxy - sx * sy) / (k * sxx - sx * sx);
   };
-  std::printf("disk integrals: measured rate %.2f\n", rate(e_volume));
+  std::printf("disk integrals: measured rates %.2f (area), %.2f (volume)\n", rate(e_area), rate(e_volume));
+  CHECK(rate(e_area) > 1.0);
   CHECK(rate(e_volume) > 1.0);
   CHECK(e_volume[m] < 0.005);
   CHECK(e_area[m] < 0.005);
