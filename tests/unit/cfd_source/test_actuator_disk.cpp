@@ -97,7 +97,10 @@ TEST_CASE("actuator disk: the cell sum returns exactly the intended force", "[di
   // Inside the root cut-out (1 m of 6.5 m: the first two annuli of 0.46 m) nothing is loaded.
   CHECK(disk.annuli()[0].thrust_per_span == 0.0);
   CHECK(disk.annuli()[1].thrust_per_span == 0.0);
-  CHECK(disk.annuli()[12].thrust_per_span > 0.0);  // inboard, 9 m/s of inflow gives negative lift here
+  // Outboard (annulus 12 of 14, r = 5.6-6.0 m) the blade lifts against 9 m/s
+  // of inflow: inflow angle 2.6-2.8 deg against 3 deg of collective, 2 deg of
+  // camber and +-2 deg of cyclic, so the angle from zero lift stays positive.
+  CHECK(disk.annuli()[12].thrust_per_span > 0.0);
 
   // Prescribed (tail-rotor) thrust, uniform per area: the sum is that thrust.
   p.loading = DiskLoading::uniform_thrust;
@@ -155,8 +158,9 @@ TEST_CASE("actuator disk: Gaussian-averaged inflow is the mid-plane value of a f
   ActuatorDiskSource disk(p);
   std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
   disk.add_force_density(cells.view(), f);
-  // The Kuhn tets' centroids are not symmetric about the plane; the 2 % margin
-  // is that bias (G * a few mm), against a 1.5 m/s effect of the gradient over one eps.
+  // The Kuhn tets' centroids are not symmetric about the plane; the 0.5 %
+  // margin (0.05 m/s, G times 3 cm) covers that bias, against the 1.5 m/s a
+  // read one width (eps = 1 m) off the plane would show.
   for (double v : disk.bin_inflow()) CHECK(v == Approx(v0).epsilon(0.005));
   CHECK(disk.loads().mean_inflow == Approx(v0).epsilon(0.005));
 }
