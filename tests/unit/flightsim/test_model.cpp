@@ -1,6 +1,9 @@
 // Physics checks of the assembled model: gusts, symmetry, momentum theory.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdio>
+
 #include "coupling/units/units.hpp"
 #include "flightsim/airframe/fuselage.hpp"
 #include "flightsim/airframe/tail_surface.hpp"
@@ -172,13 +175,21 @@ TEST_CASE("Bailey's tail-rotor torque in hover is induced plus the profile integ
       CHECK(bailey_torque_coefficient(d, lambda, theta, 0.0, 1.225) == Approx(expected).epsilon(1e-6));
     }
   }
-  // in the hover trim it absorbs power: 50-400 hp is the UH-60A tail rotor's range in hover
+  // In the hover trim its power is bounded by momentum theory for the thrust it
+  // makes: the ideal induced power T^1.5 / sqrt(2 rho A) from below (a figure
+  // of merit under 1), and that over 0.5 from above (a figure of merit over
+  // 0.5; Leishman, Principles of Helicopter Aerodynamics, ch. 2: measured
+  // rotors reach 0.6-0.8).
   ModelOutputs o;
   const Hover& h = hover();
   h.model.derivative(0.0, h.trim.state, h.trim.controls, nullptr, &o);
-  const double hp = o.tail_torque * d.omega / un::hp;
-  CHECK(hp > 50);
-  CHECK(hp < 400);
+  const double power = o.tail_torque * d.omega;
+  const double p_ideal = std::pow(std::abs(o.tail_thrust), 1.5) / std::sqrt(2.0 * 1.225 * M_PI * d.radius * d.radius);
+  std::printf("tail rotor in hover: thrust %.0f N, power %.0f W (%.0f hp), figure of merit %.3f\n", o.tail_thrust,
+              power, power / un::hp, p_ideal / power);
+  CHECK(std::abs(o.tail_thrust) > 1000.0);
+  CHECK(power > p_ideal);
+  CHECK(power < p_ideal / 0.5);
 }
 
 TEST_CASE("GENHEL's yawed-flow transformation: identity without yaw, continuous, lift slope times cos(gamma)",
