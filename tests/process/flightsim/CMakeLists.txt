@@ -22,8 +22,9 @@ if(TARGET rotorship-bench-flightsim)
                        PASS_REGULAR_EXPRESSION "usage: rotorship-bench-flightsim \\[--yawed-flow\\] \\[SECONDS\\] \\[REPEATS\\]")
   foreach(bad "abc" "1;0" "--fast" "1;2;3" "0")
     string(MAKE_C_IDENTIFIER "${bad}" name)
-    add_test(NAME flightsim.process.bench_rejects_${name} COMMAND rotorship-bench-flightsim ${bad})
-    set_tests_properties(flightsim.process.bench_rejects_${name} PROPERTIES LABELS "flightsim;process"
-                         PASS_REGULAR_EXPRESSION "rotorship-bench-flightsim: .*usage:")
+    add_test(NAME flightsim.process.bench_rejects_${name}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_refused.sh "rotorship-bench-flightsim: .*usage:"
+                     $<TARGET_FILE:rotorship-bench-flightsim> ${bad})
+    set_tests_properties(flightsim.process.bench_rejects_${name} PROPERTIES LABELS "flightsim;process")
   endforeach()
 endif()

@@ -8,9 +8,9 @@ if(TARGET rotorship-case-doc)
     set_tests_properties("case file valid: ${rel}" PROPERTIES LABELS "regression;coupling" TIMEOUT 30)
   endforeach()
   add_test(NAME "case file with errors is refused with every problem listed"
-           COMMAND rotorship-case-doc --check ${CMAKE_CURRENT_SOURCE_DIR}/broken_case.yaml)
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_refused.sh
+                   "3 problems in case file.*coupling.mode.*did you mean 'two-way'.*cfd.boundaries\\[0\\].type.*flightsim.initial.altitude"
+                   $<TARGET_FILE:rotorship-case-doc> --check ${CMAKE_CURRENT_SOURCE_DIR}/broken_case.yaml)
   set_tests_properties("case file with errors is refused with every problem listed" PROPERTIES
-    WILL_FAIL FALSE
-    PASS_REGULAR_EXPRESSION "3 problems in case file.*coupling.mode.*did you mean 'two-way'.*cfd.boundaries\\[0\\].type.*flightsim.initial.altitude"
     LABELS "regression;coupling" TIMEOUT 30)
 endif()
