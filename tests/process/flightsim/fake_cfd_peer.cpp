@@ -40,12 +40,20 @@ int main(int argc, char** argv) {
       return 3;
     }
     const double rho = cf.quantity("atmosphere.density");
+    double ratio_min = 1e300, ratio_max = -1e300;
     for (std::int64_t n = 0; n < steps; ++n) {
       const rp::LoadsMessage m = p.receive_loads(n);
       const auto& main = m.rotors.at(0);
       double fz = 0;
       for (const auto& s : main.segments) fz += s.force[2];
-      if (m.sample_points.size() != 44 || !(fz > 0.9 * main.thrust && fz < 1.1 * main.thrust)) {
+      ratio_min = std::min(ratio_min, fz / main.thrust);
+      ratio_max = std::max(ratio_max, fz / main.thrust);
+      // The segments' force on the air, summed downwards, is the thrust times
+      // the cosine of the disk's tilt from the vertical: the UH-60A's 3 deg
+      // shaft tilt plus the hover trim's few degrees of flapping, so at least
+      // cos 8 deg = 0.990 and at most 1 (measured 0.9984 to 0.9995); 0.001
+      // above 1 leaves room for the in-plane forces of the tilted disk.
+      if (m.sample_points.size() != 44 || !(fz > 0.990 * main.thrust && fz < 1.001 * main.thrust)) {
         std::fprintf(stderr, "fake_cfd_peer: step %lld: %zu sample points (expected 44), segment force on the air "
                      "down %.0f N vs thrust %.0f N\n", static_cast<long long>(n), m.sample_points.size(), fz, main.thrust);
         p.finish(rp::ExitStatus::error, "bad loads");
@@ -60,6 +68,8 @@ int main(int argc, char** argv) {
         v.velocity.push_back(i < 40 ? rp::Vec3{0.0, 0.0, vi} : rp::Vec3{0.0, 0.0, 0.0});
       p.send_velocities(v);
     }
+    std::printf("fake_cfd_peer: segment force down / thrust over %lld steps: %.5f to %.5f\n",
+                static_cast<long long>(steps), ratio_min, ratio_max);
     p.finish(rp::ExitStatus::ok, "fake CFD done");
     return 0;
   } catch (const std::exception& e) {
