@@ -2,6 +2,7 @@
 // velocities and its gusts act on the rotor.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -63,6 +64,17 @@ TEST_CASE("An upward airwake gust from the database raises the thrust", "[flight
   const AirwakeField f0 = AirwakeField::open(still, false), f1 = AirwakeField::open(up, false);
   const double t0 = Trimmer(model, &f0).passage(trim.state, trim.controls).thrust;
   const double t1 = Trimmer(model, &f1).passage(trim.state, trim.controls).thrust;
+  // The database path gives the rotor exactly what the same field given as a
+  // function does (the field is linear, so the interpolation is exact): the
+  // thrust to round-off. The gust's size is checked against blade-element
+  // momentum theory in test_model.cpp.
+  const FunctionField exact(
+      [](const Vec3& p, double t) { return Vec3(1.0 + 0.01 * p.x() + 0.1 * t, 0.02 * p.y(), -3.0 + 0.001 * p.z()); },
+      "the database's field as a function");
+  const double t_exact = Trimmer(model, &exact).passage(trim.state, trim.controls).thrust;
+  std::printf("3 m/s upward gust through the database: thrust %+.2f %%, the same field as a function %+.2f %%\n",
+              100 * (t1 / t0 - 1), 100 * (t_exact / t0 - 1));
+  CHECK(t1 == Approx(t_exact).epsilon(1e-9));
   CHECK(t1 > 1.1 * t0);
   std::filesystem::remove(still);
   std::filesystem::remove(up);

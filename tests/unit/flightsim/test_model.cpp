@@ -39,10 +39,32 @@ TEST_CASE("An upward gust at the blades raises the rotor thrust", "[flightsim][g
   const Trimmer gust(h.model, &up);
   const double t0 = still.passage(h.trim.state, h.trim.controls).thrust;
   const double t1 = gust.passage(h.trim.state, h.trim.controls).thrust;
-  // blade-element estimate: dT/T ~ 3/2 * (dw/(Omega R)) / theta_eff-ish; at least 10 % for 3 m/s
-  CHECK(t1 > 1.10 * t0);
   const FunctionField down([](const Vec3&, double) { return Vec3(0, 0, 3.0); }, "3 m/s downward");
-  CHECK(Trimmer(h.model, &down).passage(h.trim.state, h.trim.controls).thrust < 0.90 * t0);
+  const double t2 = Trimmer(h.model, &down).passage(h.trim.state, h.trim.controls).thrust;
+  std::printf("3 m/s gust at the hover trim: thrust %+.1f %% (upward), %+.1f %% (downward)\n", 100 * (t1 / t0 - 1),
+              100 * (t2 / t0 - 1));
+  // Quasi-steady blade-element momentum theory for a uniform upflow dw on a
+  // hovering rotor, dCT / CT = (sigma a / 4) (dw / Omega R) / CT, with the
+  // inflow frozen; with the inflow adapted (lambda_i = sqrt(CT / 2)) that over
+  // 1 + sigma a / (16 lambda_i). Over the first blade passage (0.058 s) the
+  // inflow and the flapping (time constant 16 / (gamma Omega), about 0.07 s)
+  // have only begun to answer, and the blade's upward flapping velocity takes
+  // back some angle of attack. So: at most the frozen value with the highest
+  // plausible lift slope (2 pi / sqrt(1 - M^2) at 0.75 R), at least half the
+  // adapted value with the lowest (5.73 per rad, the SC1095's incompressible).
+  const auto& r = h.data.rotor;
+  const double omega_r = r.omega * r.radius, sigma = r.blade_count * r.chord / (M_PI * r.radius);
+  const double ct = t0 / (1.225 * M_PI * r.radius * r.radius * omega_r * omega_r);  // 500 ft: within 1.5 %
+  const double m75 = 0.75 * omega_r / 340.3;
+  const double a_hi = 2 * M_PI / std::sqrt(1 - m75 * m75), a_lo = 5.73;
+  const double frozen_hi = sigma * a_hi / 4 * (3.0 / omega_r) / ct;
+  const double adapted_lo = sigma * a_lo / 4 * (3.0 / omega_r) / ct / (1 + sigma * a_lo / (16 * std::sqrt(ct / 2)));
+  std::printf("  quasi-steady: frozen inflow (a = %.2f) %.1f %%, adapted inflow (a = 5.73) %.1f %%\n", a_hi,
+              100 * frozen_hi, 100 * adapted_lo);
+  CHECK(t1 / t0 - 1 > 0.5 * adapted_lo);
+  CHECK(t1 / t0 - 1 < frozen_hi);
+  CHECK(1 - t2 / t0 > 0.5 * adapted_lo);
+  CHECK(1 - t2 / t0 < frozen_hi);
 }
 
 TEST_CASE("A side gust from the right yaws the nose right, into the wind", "[flightsim][gust]") {
