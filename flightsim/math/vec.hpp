@@ -5,6 +5,9 @@
 
 namespace rotorship::flightsim {
 
+// Eigen's default constructor leaves the coefficients uninitialised, and so
+// does `Vec3 v{};` (value-initialisation calls that constructor): members that
+// need a value say `= Vec3::Zero()`.
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 

@@ -34,10 +34,10 @@ struct BladeState {
 /// Everything the rotor reads, in shaft axes (x fwd, y right, z down) unless noted.
 struct MainRotorInputs {
   double azimuth = 0;        ///< psi of blade 1, rad (0 aft, increasing with rotation)
-  Vec3 hub_velocity{};       ///< inertial velocity of the hub, m/s
-  Vec3 body_rate{};          ///< body angular velocity, rad/s
-  Vec3 gravity{};            ///< gravity vector, m/s^2
-  Vec3 hub_from_cg{};        ///< hub position relative to the CG, m
+  Vec3 hub_velocity = Vec3::Zero();       ///< inertial velocity of the hub, m/s
+  Vec3 body_rate = Vec3::Zero();          ///< body angular velocity, rad/s
+  Vec3 gravity = Vec3::Zero();            ///< gravity vector, m/s^2
+  Vec3 hub_from_cg = Vec3::Zero();        ///< hub position relative to the CG, m
   double theta0 = 0, theta1c = 0, theta1s = 0;  ///< rad
   double dynamic_twist_tip = 0;  ///< rad, elastic tip twist, spread by the mode shape (GENHEL's dynamic twist)
   /// Pitt-Peters inflow (downward, per Omega R): lambda0 + r(lambda1s sin P + lambda1c cos P)
@@ -51,8 +51,8 @@ struct MainRotorInputs {
 
 struct MainRotorOutputs {
   std::vector<BladeState> blade_rates;  ///< d/dt of each blade state
-  Vec3 force{};        ///< on the aircraft, shaft axes, N
-  Vec3 moment{};       ///< about the CG, shaft axes, N*m
+  Vec3 force = Vec3::Zero();        ///< on the aircraft, shaft axes, N
+  Vec3 moment = Vec3::Zero();       ///< about the CG, shaft axes, N*m
   double thrust = 0;   ///< aerodynamic force along the shaft, upward, N
   double ct = 0, c1s = 0, c1c = 0;  ///< thrust and first-harmonic lift moments / (rho pi R^2 (Omega R)^2 [R])
   double aero_torque = 0;  ///< N*m, the torque the engine must supply

@@ -16,7 +16,7 @@
 namespace rotorship::flightsim {
 
 struct TailRotorInputs {
-  Vec3 air_relative_velocity{};  ///< velocity of the TR hub relative to the air, body axes, m/s
+  Vec3 air_relative_velocity = Vec3::Zero();  ///< velocity of the TR hub relative to the air, body axes, m/s
   double pitch_command = 0;      ///< rad, from the control mixing
   double inflow = 0;             ///< lambda_i state, per Omega_TR R_TR, along -thrust axis
   double density = 1.225;
@@ -24,8 +24,8 @@ struct TailRotorInputs {
 };
 
 struct TailRotorOutputs {
-  Vec3 force{};      ///< on the aircraft, body axes, N
-  Vec3 moment_hub{}; ///< torque reaction at the hub, body axes, N*m (add r x F separately)
+  Vec3 force = Vec3::Zero();      ///< on the aircraft, body axes, N
+  Vec3 moment_hub = Vec3::Zero(); ///< torque reaction at the hub, body axes, N*m (add r x F separately)
   double thrust = 0;       ///< N, along the thrust axis
   double inflow_rate = 0;  ///< d lambda_i / dt, 1/s
   double ct = 0;

@@ -251,8 +251,11 @@ TEST_CASE("Yawed flow: no radial flow gives the 2-D sections; radial flow moves 
   rotor.evaluate(in, a);
   in.yawed_flow = false;
   rotor.evaluate(in, b);
+  // The two paths reach the angle of attack by different formulas, each
+  // through fast_atan2 (|error| < 1e-9 rad), so they agree to 2e-9 rad: 1e-7
+  // of the lift at an angle of attack of 0.02 rad (measured: at most 5e-9).
   for (std::size_t i = 0; i < a.segment_force.size(); ++i)
-    CHECK((a.segment_force[i] - b.segment_force[i]).norm() <= 1e-9 * b.segment_force[i].norm());
+    CHECK((a.segment_force[i] - b.segment_force[i]).norm() <= 1e-7 * b.segment_force[i].norm());
   // edgewise flight at mu ~ 0.3 with coning: radial flow; the yawed sections change the loads
   for (auto& bl : blades) bl.flap = 4 * un::deg;
   in.hub_velocity = Vec3(65.0, 0.0, 0.0);
