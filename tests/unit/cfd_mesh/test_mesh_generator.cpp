@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "cfd/mesh/mesh_check.hpp"
@@ -99,8 +100,13 @@ TEST_CASE("cfd_mesh: generate_mesh: cells in a refinement box are finer by the s
   REQUIRE(nout > 100);
   const double ratio = (vout / nout) / (vin / nin);
   INFO("mean cell volume outside / inside = " << ratio << " (sizes 4 m / 1 m: 64 expected)");
-  CHECK(ratio > 64.0 / 2.0);
-  CHECK(ratio < 64.0 * 2.0);
+  std::printf("refinement box: mean cell volume outside / inside = %.1f (64 expected)\n", ratio);
+  // Measured 48.8 (an edge ratio of 3.65 where 4 was asked: the coarse
+  // cells come out smaller than their target in this small domain). The
+  // band 40-80 is an edge ratio of 3.4-4.3: a box refined to 1.5 m instead
+  // of 1 m (about 19) or to 0.8 m (about 125) fails it.
+  CHECK(ratio > 40.0);
+  CHECK(ratio < 80.0);
 }
 
 TEST_CASE("cfd_mesh: target_size blends each refinement box linearly to the far-field size", "[cfd_mesh][generator]") {
