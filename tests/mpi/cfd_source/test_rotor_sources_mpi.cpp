@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "cfd/source/actuator_disk.hpp"
@@ -91,17 +92,21 @@ int main(int argc, char** argv) {
     expect(std::abs(sum[k] - seg.force[k]) < 1e-13 * 800.0, "segment: sum over ranks of f V = F", sum[k], seg.force[k], rank);
   if (size > 1) expect(local_share > 0.05 * 800.0, "segment straddles the ranks (this rank's share)", local_share, 800.0, rank);
 
-  // Each of this rank's cells against the serial value (same cells, same order within the slab).
-  std::size_t j = 0;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < serial.size(); ++i) {
-    const Vec3& x = serial.centroid[i];
-    if (!(x[0] >= lo && (x[0] < hi || rank == size - 1))) continue;
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(f_part[j][k] - f_one[i][k]));
-    ++j;
-  }
-  double peak = 0.0;
-  for (const auto& f : f_one) peak = std::max(peak, std::abs(f[2]));
+  // Each of this rank's cells against the serial value (same cells, same
+  // order within the slab): the largest difference, and the serial peak |f_z|.
+  auto cell_by_cell = [&](const std::vector<Vec3>& part, const std::vector<Vec3>& one) {
+    std::size_t j = 0;
+    double worst = 0.0, peak = 0.0;
+    for (std::size_t i = 0; i < serial.size(); ++i) {
+      peak = std::max(peak, std::abs(one[i][2]));
+      const Vec3& x = serial.centroid[i];
+      if (!(x[0] >= lo && (x[0] < hi || rank == size - 1))) continue;
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(part[j][k] - one[i][k]));
+      ++j;
+    }
+    return std::pair{worst, peak};
+  };
+  const auto [worst, peak] = cell_by_cell(f_part, f_one);
   expect(worst <= 1e-13 * peak, "segment: partitioned f equals serial f", worst, 0.0, rank);
 
   // Actuator disk with its hub on the cut.
@@ -125,6 +130,10 @@ int main(int argc, char** argv) {
   MPI_Allreduce(MPI_IN_PLACE, &dz, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   expect(std::abs(dz - disk_one.loads().thrust) < 1e-12 * disk_one.loads().thrust, "disk: sum over ranks of f_z V = T",
          dz, disk_one.loads().thrust, rank);
+  // The disk's bins sum their cells over the ranks, so each cell's force can
+  // differ from the serial one only by the order of those sums: round-off.
+  const auto [d_worst, d_peak] = cell_by_cell(d_part, d_one);
+  expect(d_peak > 0.0 && d_worst <= 1e-12 * d_peak, "disk: partitioned f equals serial f", d_worst, d_peak, rank);
 
   int failures = g_failures;
   MPI_Allreduce(MPI_IN_PLACE, &failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);

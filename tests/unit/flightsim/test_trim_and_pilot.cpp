@@ -1,4 +1,4 @@
-// Trim to round-off, a 20 s piloted hover at 35 ft, sub-stepping of the blade dynamics.
+// Trim to round-off, a 20 s piloted hover at 35 ft, the pilot's return to station, bad trajectories refused.
 #include <catch2/catch.hpp>
 
 #include "coupling/units/units.hpp"
