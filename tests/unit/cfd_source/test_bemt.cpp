@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "cfd/source/bemt.hpp"
@@ -137,7 +138,45 @@ TEST_CASE("BEMT forward flight: translational lift and the hover limit", "[bemt]
   const double ct_drees = solve_bemt(ff).ct;
   CHECK(ct_uniform > 1.05 * ct_hover_uniform);
   CHECK(ct_drees > 1.05 * ct_hover_uniform);
+  // Drees's first harmonics average to zero over the disk; they move the thrust
+  // only through their correlation with the load's own variation over r and psi
+  // (measured +0.9 %); 3 % is a consistency check, the closed form below verifies.
+  std::printf("BEMT at 14 m/s: CT %.6f (uniform), %.6f (Drees)\n", ct_uniform, ct_drees);
   CHECK(ct_drees == Approx(ct_uniform).epsilon(0.03));
+}
+
+TEST_CASE("BEMT forward flight with uniform inflow: the closed-form translational lift", "[bemt]") {
+  // An untwisted blade with a linear lift slope, no drag and no tip loss,
+  // under uniform Glauert inflow (Johnson, Helicopter Theory, ch. 5; Leishman
+  // ch. 3): CT = (sigma a / 2) (theta_e (1/3 + mu^2 / 2) - lambda / 2),
+  // lambda = CT / (2 sqrt(mu^2 + lambda^2)), theta_e = theta - alpha_0.
+  // The BEMT integrates the same blade element over r and psi without the
+  // small-angle approximation; the two agree to the inflow angle's
+  // second-order terms, under 1 % for this lightly loaded disk.
+  BemtInput in = table1_rotor();
+  in.inflow = InflowModel::uniform;
+  in.blade.tip_loss = false;
+  in.blade.airfoil.drag0 = 0.0;
+  in.radial_stations = 200;
+  const double sigma = in.blade.blades * in.blade.chord / (pi * in.blade.radius), a = in.blade.airfoil.lift_slope;
+  const double theta_e = in.blade.collective - in.blade.airfoil.zero_lift_angle;
+  auto closed_form = [&](double mu) {
+    auto ct_of = [&](double lambda) { return sigma * a / 2 * (theta_e * (1.0 / 3 + mu * mu / 2) - lambda / 2); };
+    double lo = 1e-6, hi = 0.2;  // lambda - CT(lambda) / (2 sqrt(mu^2 + lambda^2)) rises through zero
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid - ct_of(mid) / (2 * std::sqrt(mu * mu + mid * mid)) > 0) hi = mid; else lo = mid;
+    }
+    return ct_of(0.5 * (lo + hi));
+  };
+  const double tip = in.rotor_speed * in.blade.radius;
+  for (const double v : {0.0, 7.0, 14.0, 28.0}) {
+    in.edgewise_velocity = v;
+    const double ct = solve_bemt(in).ct, ct_closed = closed_form(v / tip);
+    std::printf("BEMT uniform inflow, %4.1f m/s: CT %.6f, closed form %.6f (%+.2f %%)\n", v, ct, ct_closed,
+                100 * (ct / ct_closed - 1));
+    CHECK(ct == Approx(ct_closed).epsilon(0.01));
+  }
 }
 
 TEST_CASE("Prandtl tip loss and the section model", "[bemt]") {
