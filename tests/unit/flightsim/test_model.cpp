@@ -263,6 +263,11 @@ TEST_CASE("Yawed flow: no radial flow gives the 2-D sections; radial flow moves 
   rotor.evaluate(in, a);
   in.yawed_flow = false;
   rotor.evaluate(in, b);
+  std::printf("yawed flow at mu = 0.3 with 4 deg of coning: thrust %.0f N (yawed) against %.0f N (2-D sections)\n",
+              a.thrust, b.thrust);
+  // Measured +1.4 %. The band says only that the sections see the radial flow
+  // (more than 0.1 %) and that its effect stays of the order of mu^2 = 9 %;
+  // the transformation itself is verified section by section above.
   CHECK(std::abs(a.thrust - b.thrust) > 1e-3 * std::abs(b.thrust));
   CHECK(std::abs(a.thrust - b.thrust) < 0.1 * std::abs(b.thrust));
 }
