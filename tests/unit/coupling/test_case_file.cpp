@@ -127,8 +127,8 @@ domain:
   CHECK_THAT(p[7].message, Catch::Contains("required key is missing"));
   CHECK(p[8].key == "domain.x");
   CHECK_THAT(p[8].message, Catch::Contains("expected a list of values"));
-  const auto all = CaseError(p).what();
-  CHECK_THAT(std::string(all), Catch::Contains("9 problems in case file bad.yaml"));
+  const std::string all = CaseError(p).what();  // copied: what() dies with the temporary
+  CHECK_THAT(all, Catch::Contains("9 problems in case file bad.yaml"));
 }
 
 TEST_CASE("missing required keys, misplaced keys, bounds, duplicates", "[case]") {
