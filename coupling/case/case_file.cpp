@@ -139,8 +139,11 @@ class Validator {
   void validate_map(const YAML::Node& node, const std::string& schema_prefix, const std::string& display_prefix) {
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node& key_node = it->first;
-      const YAML::Node& value = it->second;
+      // Copies, not references: yaml-cpp's iterator hands out a temporary
+      // proxy, so a reference to it->first dangles at the semicolon
+      // (AddressSanitizer: stack-use-after-scope). Nodes are cheap handles.
+      const YAML::Node key_node = it->first;
+      const YAML::Node value = it->second;
       if (!key_node.IsScalar()) {
         problem(key_node, display_prefix, "", "a key must be a plain name");
         continue;
