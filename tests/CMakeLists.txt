@@ -7,7 +7,8 @@
 # Several test folders register their tests only `if(TARGET ...)` (the
 # components were written side by side). A full build has every one of those
 # targets; a missing one is an error here, so that no test drops out silently.
-foreach(required rotorship-bemt rotorship-bench-flightsim rotorship-case-doc rotorship-cfd rotorship_airwake
+foreach(required rotorship-bemt rotorship-bench-flightsim rotorship-case-doc rotorship-cfd rotorship-flightsim
+                 rotorship-session rotorship_airwake
                  rotorship_case rotorship_cfd_app rotorship_cfd_flow rotorship_protocol rotorship_protocol_case)
   if(NOT TARGET ${required})
     message(FATAL_ERROR "tests: target '${required}' is missing, and the tests that need it would not be registered")

@@ -84,6 +84,15 @@ def run_none(case_path, doc, out, args):
         fail(f"rotorship-flightsim failed (exit {rc}); log: {out / 'flightsim.log'}")
 
 
+def mesh_cache():
+    """One mesh cache for every run of this checkout (.cache/mesh): the same
+    case gets the same mesh in every mode and every repeat, so one-way and
+    two-way runs differ by their coupling only. Gmsh's HXT mesher does not
+    give the same tetrahedra twice, and the smallest one sets the time step
+    (two fresh meshes of the 100 ft case: 18,500 and 14,500 coupled sub-steps)."""
+    return TOP / ".cache" / "mesh"
+
+
 def airwake_database_for(case_path, doc, args):
     """The directory of the rotor-free run whose database this case uses:
     cached by the case's CFD inputs, wind, atmosphere and duration, so the
@@ -112,7 +121,8 @@ def run_one_way(case_path, doc, out, args):
             fail(f"{case_path}: one-way mode needs cfd.airwake_database (the lattice to sample) "
                  "or coupling.airwake_database (an existing database)")
         cfd = find_program("rotorship-cfd")
-        rc = run(mpirun_prefix(args.ranks) + [cfd, case_path, "--standalone", "--out", db_dir],
+        rc = run(mpirun_prefix(args.ranks) + [cfd, case_path, "--standalone", "--out", db_dir,
+                                               "--mesh-cache", mesh_cache()],
                  out / "cfd.log")
         if rc != 0 or not db.exists():
             fail(f"rotor-free CFD run failed (exit {rc}); log: {out / 'cfd.log'}")
@@ -148,7 +158,8 @@ def run_two_way(case_path, doc, out, args):
     env = dict(os.environ, ROTORSHIP_BUILD_DIR=str(BUILD))
     with open(out / "cfd.log", "w") as cfd_log:
         cfd = subprocess.Popen([str(TOP / "tools" / "launch-cfd"), str(case_path), "--exchange", str(exchange),
-                                "--out", str(out / "cfd"), "--ranks", str(args.ranks)],
+                                "--out", str(out / "cfd"), "--ranks", str(args.ranks),
+                                "--mesh-cache", str(mesh_cache())],
                                stdout=cfd_log, stderr=subprocess.STDOUT, env=env)
         rc_fs = run([TOP / "tools" / "launch-flightsim", case_path, "--exchange", exchange, "--out", out],
                     out / "flightsim.log")

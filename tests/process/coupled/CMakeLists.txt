@@ -8,3 +8,11 @@ if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-sess
   set_tests_properties("coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
                        PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
 endif()
+
+# The launch-script pair (tools/launch-cfd, tools/launch-flightsim) on the Slurm
+# path, dry: what each batch script runs.
+add_test(NAME "coupled: the launch scripts' Slurm batch scripts (dry run)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_launch_scripts.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: the launch scripts' Slurm batch scripts (dry run)"
+                     PROPERTIES TIMEOUT 60 LABELS "process;coupled")
