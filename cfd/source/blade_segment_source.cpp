@@ -71,7 +71,10 @@ void BladeSegmentSource::add_force_density(const CellView& cells, std::span<Vec3
   // weights eta V kept for the spread below.
   double largest_cut = 0.0;
   for (std::size_t s = 0; s < nseg; ++s) largest_cut = std::max(largest_cut, std::sqrt(cut2[s]));
-  if (n > 0 && !m_bins.built_for(cells.centroid, largest_cut)) m_bins.build(cells.centroid, largest_cut);
+  // No segments (a rotor-free run of a two-way case, or before the first
+  // loads arrive): nothing to bin, and no cut-off to bin by.
+  if (n > 0 && largest_cut > 0.0 && !m_bins.built_for(cells.centroid, largest_cut))
+    m_bins.build(cells.centroid, largest_cut);
   std::vector<std::uint32_t> found;
   std::vector<std::vector<std::pair<std::uint32_t, double>>> weights(nseg);
   auto accumulate = [&](std::size_t s, std::vector<double>& into) {

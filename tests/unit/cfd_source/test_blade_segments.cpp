@@ -82,6 +82,26 @@ TEST_CASE("blade segments: sum f V = F to round-off for a segment anywhere", "[s
   }
 }
 
+TEST_CASE("blade segments: no loads yet (a rotor-free run of a two-way case) add no force and do not throw",
+          "[segments]") {
+  // The one-way airwake database is a standalone run of the two-way case: its
+  // blade-segment rotor never receives loads. This threw "CellBins: bin size
+  // must be positive" (no segments, so no cut-off to bin by).
+  BoxCells cells = rotor_box(12);
+  std::vector<Vec3> f(cells.size(), Vec3{0, 0, 0});
+  BladeSegmentSource src(BladeSegmentParams{});
+  REQUIRE_NOTHROW(src.add_force_density(cells.view(), f));
+  RotorState none = small_rotor(0.4);
+  none.segments.clear();
+  src.set_loads(none, 0.0);
+  REQUIRE_NOTHROW(src.add_force_density(cells.view(), f));
+  for (const auto& v : f) CHECK((v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0));
+  // And loads that arrive later are spread as usual.
+  src.set_loads(small_rotor(0.4), 0.0);
+  src.add_force_density(cells.view(), f);
+  CHECK(force_sum(cells, f)[2] > 0.0);
+}
+
 TEST_CASE("blade segments: k puts the kernel at 1 % one chord away", "[segments]") {
   const double c = 0.53;
   CHECK(std::exp(-segment_kernel_k(c) * c * c) == Approx(0.01).epsilon(1e-14));
