@@ -6,7 +6,7 @@
 // into radial_stations x azimuth_stations bins; each bin's velocity is the
 // average of the cell velocities weighted by the Gaussian exp(-k z^2) V_i
 // (not a cell-centre value inside a one-cell layer, which overstates the
-// downwash: see issue 4). For a flow that varies linearly through the layer
+// downwash). For a flow that varies linearly through the layer
 // this average is the mid-plane velocity, the velocity momentum theory puts at
 // the disk. A bin's force (Nb dPsi/2pi times the span integral of the section
 // load) is spread over its cells as F_b g_i / sum_b(g V), so the discrete sum

@@ -1,5 +1,5 @@
 #pragma once
-// Participant options from a validated case file (the lead's coupling.* keys:
+// Participant options from a validated case file (the coupling.* keys:
 // coupling.peer_timeout, coupling.step, coupling.startup_timeout,
 // coupling.shared_group); case_hash.hpp gives the hash the
 // launcher puts in `session` so that both programs prove they read the same case.
