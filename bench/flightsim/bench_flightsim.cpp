@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "coupling/units/units.hpp"
+#include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/model/simulation.hpp"
 #include "flightsim/pilot/pilot_model.hpp"
 #include "flightsim/trim/trim.hpp"

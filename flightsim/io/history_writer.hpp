@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "flightsim/model/uh60a_model.hpp"
+#include "flightsim/model/aircraft.hpp"
 
 namespace rotorship::flightsim {
 

@@ -15,14 +15,15 @@
 #include <vector>
 
 #include "coupling/protocol/messages.hpp"
-#include "flightsim/model/uh60a_model.hpp"
+#include "flightsim/model/aircraft.hpp"
 
 namespace rotorship::flightsim {
 
 /// Loads for step `step` at state x (controls u); the sample points are those
 /// of the state one step `dt` ahead (rotor turned by Omega dt, aircraft moved by v dt),
-/// where the CFD's velocities will be used.
-protocol::LoadsMessage make_loads_message(const Uh60aModel& model, const State& x, const StickInputs& u,
+/// where the CFD's velocities will be used. The rotors come from
+/// Aircraft::rotor_loads; this converts them to the protocol's message.
+protocol::LoadsMessage make_loads_message(const Aircraft& aircraft, const State& x, const StickInputs& u,
                                           const AirVelocityField* field, double time, std::int64_t step, double dt);
 
 /// Converts the CFD's answer for the field of the next step.

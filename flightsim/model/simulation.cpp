@@ -6,7 +6,7 @@
 
 namespace rotorship::flightsim {
 
-Simulation::Simulation(const Uh60aModel& model, const AirVelocityField* field, State x0, double dt, int substeps)
+Simulation::Simulation(const Aircraft& model, const AirVelocityField* field, State x0, double dt, int substeps)
     : m_model(model), m_field(field), m_x(std::move(x0)), m_dt(dt), m_sub(substeps) {
   if (!(dt > 0) || substeps < 1)
     throw std::invalid_argument("simulation: step must be > 0 and sub-steps >= 1 (got " + std::to_string(dt) + " s, " +

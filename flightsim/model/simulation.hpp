@@ -3,13 +3,13 @@
 // optional sub-steps for the blade dynamics; controls held over a step; the
 // attitude quaternion renormalised after every step.
 
-#include "flightsim/model/uh60a_model.hpp"
+#include "flightsim/model/aircraft.hpp"
 
 namespace rotorship::flightsim {
 
 class Simulation {
  public:
-  Simulation(const Uh60aModel& model, const AirVelocityField* field, State x0, double dt, int substeps = 1);
+  Simulation(const Aircraft& model, const AirVelocityField* field, State x0, double dt, int substeps = 1);
   /// Advances one step of dt with controls u.
   void step(const StickInputs& u);
   double time() const { return m_t; }
@@ -22,7 +22,7 @@ class Simulation {
   Vec3 velocity_earth() const { return body_to_earth(m_x) * Vec3(m_x.segment<3>(idx::velocity)); }
 
  private:
-  const Uh60aModel& m_model;
+  const Aircraft& m_model;
   const AirVelocityField* m_field;
   State m_x;
   double m_t = 0, m_dt;

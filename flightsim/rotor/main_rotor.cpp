@@ -9,7 +9,7 @@
 #include "flightsim/math/fast_atan2.hpp"
 #include "flightsim/rotor/airfoil.hpp"
 
-// the segment loop is a generic lambda instantiated twice; inlined, it keeps the blade's
+// the segment loop is a function template instantiated twice; inlined, it keeps the blade's
 // vectors in registers (GCC/Clang; elsewhere the compiler decides)
 #if defined(__GNUC__)
 #define ROTORSHIP_FS_INLINE __attribute__((always_inline))
@@ -18,6 +18,94 @@
 #endif
 
 namespace rotorship::flightsim {
+
+namespace {
+
+/// One blade's frame and velocities (shaft axes) that its segment loop reads.
+struct BladeFrame {
+  Vec3 h, eb, ebeta, Et;  ///< hinge from the hub; span, section normal, in-plane tangential unit vectors
+  Vec3 v0, v1;            ///< segment velocity v0 + s v1 (affine in the span s)
+  double sP, cP, cb;      ///< sin/cos of psi + zeta, cos of the flap
+  double theta_root, sth, cth;  ///< root pitch and its sin/cos
+  double lam_c;           ///< lambda1s sin P + lambda1c cos P
+};
+
+/// What the segments add up over the whole rotor (kept across blades, in the blades' order).
+struct RotorSums {
+  double thrust = 0, c1s = 0, c1c = 0;
+};
+
+/// The segments of blade k: their positions, forces (out), and the blade's sums of F and s F.
+/// Yawed: GENHEL's yawed-flow sections (s_tw, c_tw: sin/cos of each segment's twist).
+template <bool Yawed>
+ROTORSHIP_FS_INLINE inline void blade_segments(const MainRotorData& d, const MainRotorInputs& in, const BladeFrame& b,
+                                               int k, const double* s_tw, const double* c_tw, double tip_speed,
+                                               double inv_R, double inv_sound, Vec3& f_blade, Vec3& sf_blade,
+                                               RotorSums& sums, MainRotorOutputs& out) {
+  const int ns = static_cast<int>(d.segment_radius.size());
+  const double e = d.hinge_offset;
+  const double k_air = 0.5 * in.density * d.chord;
+  for (int j = 0; j < ns; ++j) {
+    const std::size_t idx = static_cast<std::size_t>(k * ns + j);
+    const double s = d.segment_radius[j];
+    out.segment_position[idx] = b.h + s * b.eb;  // from the hub
+    const double r_over_R = (e + s * b.cb) * inv_R;
+    Vec3 W = -(b.v0 + s * b.v1);  // air relative to the segment
+    W.z() += (in.lambda0 + r_over_R * b.lam_c) * tip_speed;  // induced flow, downward
+    if (in.external_air_velocity) W += in.external_air_velocity[idx];
+    const double UT = -W.dot(b.Et), UP = -W.dot(b.ebeta);
+    const double U2 = std::sqrt(UT * UT + UP * UP);
+    Vec3 F = Vec3::Zero();
+    if constexpr (Yawed) {
+      if (U2 > 1e-9) {
+        // GENHEL's yawed flow (GenHel.jl): UR air along the span, cos(gamma) = |UT| / U_TR,
+        // alpha_y = atan2((UT tan(th) - UP) cg, UT + UP tan(th) cg^2) (here times cos(th) > 0),
+        // lift normal to the whole relative flow with the dynamic pressure of U_tot:
+        // F = 1/2 rho c dr U_tot [CL (sgn(UT) U_TR e_n - UP cg e_t + sgn(UT) UP (UR/U_TR) e_r) + CD W]
+        const double UR = W.dot(b.eb);
+        const double Utr = std::sqrt(UT * UT + UR * UR), Utot = std::sqrt(U2 * U2 + UR * UR);
+        const double inv_tr = Utr > 1e-12 ? 1.0 / Utr : 0.0;
+        const double cg = Utr > 1e-12 ? std::abs(UT) * inv_tr : 1.0;
+        const std::size_t jj = static_cast<std::size_t>(j);
+        const double sthj = b.sth * c_tw[jj] + b.cth * s_tw[jj], cthj = b.cth * c_tw[jj] - b.sth * s_tw[jj];
+        const double alpha_y = fast_atan2((UT * sthj - UP * cthj) * cg, UT * cthj + UP * sthj * cg * cg);
+        const SectionCoefficients c = yawed_section_coefficients(d, alpha_y, cg, U2 * inv_sound);
+        const double sgn = UT < 0 ? -1.0 : 1.0;
+        const double k_seg = k_air * d.segment_width[j] * Utot;
+        F = k_seg * (c.cl * (sgn * Utr * b.ebeta - UP * cg * b.Et + sgn * UP * UR * inv_tr * b.eb) + c.cd * W);
+      }
+    } else {
+      if (U2 > 1e-9) {
+        const double alpha =
+            b.theta_root + d.segment_twist[j] + d.twist_mode[j] * in.dynamic_twist_tip - fast_atan2(UP, UT);
+        const SectionCoefficients c = section_coefficients(d, alpha, U2 * inv_sound);
+        const double k_seg = k_air * d.segment_width[j] * U2;
+        F = k_seg * (c.cl * (UT * b.ebeta - UP * b.Et) + c.cd * W);
+      }
+    }
+    out.segment_force[idx] = F;
+    f_blade += F;
+    sf_blade += s * F;
+    const double f_up = -F.z();
+    sums.thrust += f_up;
+    sums.c1s += f_up * r_over_R * b.sP;
+    sums.c1c += f_up * r_over_R * b.cP;
+  }
+}
+
+/// d(damper length)/d(flap) and d/d(lag), analytically from the damper vector
+/// (parameters.yaml lag_damper; gd = A, B, C, D, R; szz, czz of zeta + ZETA0).
+std::array<double, 2> damper_gradient(const std::array<double, 5>& gd, double szz, double czz, double sb, double cb,
+                                      double sth, double cth) {
+  const double bd = gd[1] * czz + gd[3] * szz, bd_z = -gd[1] * szz + gd[3] * czz;
+  const double vx = gd[0] * sb + gd[2] + bd * cb, vy = -gd[4] * cth - gd[1] * szz + gd[3] * czz,
+               vz = gd[0] * cb - gd[4] * sth - bd * sb;
+  const double len = std::sqrt(vx * vx + vy * vy + vz * vz);
+  return {(vx * (gd[0] * cb - bd * sb) + vz * (-gd[0] * sb - bd * cb)) / len,
+          (vx * bd_z * cb + vy * (-gd[1] * czz - gd[3] * szz) + vz * (-bd_z * sb)) / len};
+}
+
+}  // namespace
 
 MainRotor::MainRotor(const MainRotorData& data)
     : m_data(data),
@@ -70,7 +158,8 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
   const double norm = in.density * std::numbers::pi * R * R * tip_speed * tip_speed;
 
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
-  double thrust = 0, c1s = 0, c1c = 0, torque = 0;
+  RotorSums sums;
+  double torque = 0;
   double coning = 0, b1c = 0, b1s = 0, lag_mean = 0, blade_load = 0;
 
   // Trigonometry per blade: sin/cos of the lag, flap and pitch only. The blade azimuths
@@ -121,63 +210,17 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
 
     double Qb = 0, Qz = 0;
     // segment kinematics are affine in s (rho = h + s e_b): v_seg = v0 + s v1
-    const Vec3 v0 = in.hub_velocity + w.cross(h) + h_dot;
-    const Vec3 v1 = w.cross(eb) + eb_dot;
-    const double lam_c = in.lambda1s * sP + in.lambda1c * cP;
-    const double k_air = 0.5 * in.density * d.chord;
+    const BladeFrame frame{h,         eb,  ebeta,      Et,  in.hub_velocity + w.cross(h) + h_dot, w.cross(eb) + eb_dot,
+                           sP,        cP,  cb,         theta_root, sth,                                cth,
+                           in.lambda1s * sP + in.lambda1c * cP};
     Vec3 f_blade = Vec3::Zero(), sf_blade = Vec3::Zero();  // sum F, sum s F
     // the segment loop, compiled once with and once without the yawed-flow sections
-    auto segments = [&](auto yawed) ROTORSHIP_FS_INLINE {
-      for (int j = 0; j < ns; ++j) {
-        const std::size_t idx = static_cast<std::size_t>(k * ns + j);
-        const double s = d.segment_radius[j];
-        out.segment_position[idx] = h + s * eb;  // from the hub
-        const double r_over_R = (e + s * cb) * inv_R;
-        Vec3 W = -(v0 + s * v1);  // air relative to the segment
-        W.z() += (in.lambda0 + r_over_R * lam_c) * tip_speed;  // induced flow, downward
-        if (in.external_air_velocity) W += in.external_air_velocity[idx];
-        const double UT = -W.dot(Et), UP = -W.dot(ebeta);
-        const double U2 = std::sqrt(UT * UT + UP * UP);
-        Vec3 F = Vec3::Zero();
-        if constexpr (decltype(yawed)::value) {
-          if (U2 > 1e-9) {
-            // GENHEL's yawed flow (GenHel.jl): UR air along the span, cos(gamma) = |UT| / U_TR,
-            // alpha_y = atan2((UT tan(th) - UP) cg, UT + UP tan(th) cg^2) (here times cos(th) > 0),
-            // lift normal to the whole relative flow with the dynamic pressure of U_tot:
-            // F = 1/2 rho c dr U_tot [CL (sgn(UT) U_TR e_n - UP cg e_t + sgn(UT) UP (UR/U_TR) e_r) + CD W]
-            const double UR = W.dot(eb);
-            const double Utr = std::sqrt(UT * UT + UR * UR), Utot = std::sqrt(U2 * U2 + UR * UR);
-            const double inv_tr = Utr > 1e-12 ? 1.0 / Utr : 0.0;
-            const double cg = Utr > 1e-12 ? std::abs(UT) * inv_tr : 1.0;
-            const std::size_t jj = static_cast<std::size_t>(j);
-            const double sthj = sth * c_tw[jj] + cth * s_tw[jj], cthj = cth * c_tw[jj] - sth * s_tw[jj];
-            const double alpha_y = fast_atan2((UT * sthj - UP * cthj) * cg, UT * cthj + UP * sthj * cg * cg);
-            const SectionCoefficients c = yawed_section_coefficients(d, alpha_y, cg, U2 * inv_sound);
-            const double sgn = UT < 0 ? -1.0 : 1.0;
-            const double k_seg = k_air * d.segment_width[j] * Utot;
-            F = k_seg * (c.cl * (sgn * Utr * ebeta - UP * cg * Et + sgn * UP * UR * inv_tr * eb) + c.cd * W);
-          }
-        } else {
-          if (U2 > 1e-9) {
-            const double alpha = theta_root + d.segment_twist[j] + d.twist_mode[j] * in.dynamic_twist_tip - fast_atan2(UP, UT);
-            const SectionCoefficients c = section_coefficients(d, alpha, U2 * inv_sound);
-            const double k_seg = k_air * d.segment_width[j] * U2;
-            F = k_seg * (c.cl * (UT * ebeta - UP * Et) + c.cd * W);
-          }
-        }
-        out.segment_force[idx] = F;
-        f_blade += F;
-        sf_blade += s * F;
-        const double f_up = -F.z();
-        thrust += f_up;
-        c1s += f_up * r_over_R * sP;
-        c1c += f_up * r_over_R * cP;
-      }
-    };
     if (in.yawed_flow)
-      segments(std::true_type{});
+      blade_segments<true>(d, in, frame, k, s_tw.data(), c_tw.data(), tip_speed, inv_R, inv_sound, f_blade, sf_blade,
+                           sums, out);
     else
-      segments(std::false_type{});
+      blade_segments<false>(d, in, frame, k, s_tw.data(), c_tw.data(), tip_speed, inv_R, inv_sound, f_blade, sf_blade,
+                            sums, out);
     const double fn = f_blade.dot(ebeta), ft = f_blade.dot(Et);
     blade_load += std::sqrt(fn * fn + ft * ft) / nb;
     Qb += sf_blade.dot(ebeta);
@@ -186,19 +229,8 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
     torque += m_blade.dot(e_up);  // aerodynamic moment about the shaft, + in the sense of rotation is against drag
 
     // lag damper: force along the damper, F = CLAG * stroke rate (parameters.yaml lag_damper)
-    // d(length)/d(flap), d(length)/d(lag) analytically from the damper vector
-    double dd_db, dd_dz;
-    {
-      const auto& gd = d.lag_damper_geometry;  // A, B, C, D, R
-      // zz = zeta + ZETA0
-      const double szz = slag * m_lag_zero_cos + clag * m_lag_zero_sin, czz = clag * m_lag_zero_cos - slag * m_lag_zero_sin;
-      const double bd = gd[1] * czz + gd[3] * szz, bd_z = -gd[1] * szz + gd[3] * czz;
-      const double vx = gd[0] * sb + gd[2] + bd * cb, vy = -gd[4] * cth - gd[1] * szz + gd[3] * czz,
-                   vz = gd[0] * cb - gd[4] * sth - bd * sb;
-      const double len = std::sqrt(vx * vx + vy * vy + vz * vz);
-      dd_db = (vx * (gd[0] * cb - bd * sb) + vz * (-gd[0] * sb - bd * cb)) / len;
-      dd_dz = (vx * bd_z * cb + vy * (-gd[1] * czz - gd[3] * szz) + vz * (-bd_z * sb)) / len;
-    }
+    const double szz = slag * m_lag_zero_cos + clag * m_lag_zero_sin, czz = clag * m_lag_zero_cos - slag * m_lag_zero_sin;
+    const auto [dd_db, dd_dz] = damper_gradient(d.lag_damper_geometry, szz, czz, sb, cb, sth, cth);
     const double damper_force = d.lag_damper_coefficient * (dd_db * bs.flap_rate + dd_dz * bs.lag_rate);
     Qb += -damper_force * dd_db;
     Qz += -damper_force * dd_dz - d.lag_spring * (bs.lag + d.lag_spring_zero);
@@ -226,10 +258,10 @@ void MainRotor::evaluate(const MainRotorInputs& in, MainRotorOutputs& out) const
   }
   out.force = force;
   out.moment = moment;
-  out.thrust = thrust;
-  out.ct = thrust / norm;
-  out.c1s = c1s / (norm);
-  out.c1c = c1c / (norm);
+  out.thrust = sums.thrust;
+  out.ct = sums.thrust / norm;
+  out.c1s = sums.c1s / (norm);
+  out.c1c = sums.c1c / (norm);
   out.aero_torque = -torque;
   out.coning = coning;
   out.flap_1c = b1c;

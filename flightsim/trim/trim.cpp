@@ -12,32 +12,34 @@
 
 namespace rotorship::flightsim {
 
-Eigen::Matrix<double, kRotorStates, 1> rotor_part(const State& x) {
-  Eigen::Matrix<double, kRotorStates, 1> r;
-  r.head<16>() = x.segment<16>(idx::blades);
-  r.segment<3>(16) = x.segment<3>(idx::inflow);
-  r[19] = x[idx::tail_inflow];
-  r[20] = x[idx::twist_load];
+RotorVector rotor_part(const StateLayout& L, const State& x) {
+  const int nb = 4 * L.blade_count;
+  RotorVector r(L.rotor_states());
+  r.head(nb) = x.segment(idx::blades, nb);
+  r.segment<3>(nb) = x.segment<3>(L.inflow());
+  r[nb + 3] = x[L.tail_inflow()];
+  r[nb + 4] = x[L.twist_load()];
   return r;
 }
 
-void set_rotor_part(State& x, const Eigen::Matrix<double, kRotorStates, 1>& r) {
-  x.segment<16>(idx::blades) = r.head<16>();
-  x.segment<3>(idx::inflow) = r.segment<3>(16);
-  x[idx::tail_inflow] = r[19];
-  x[idx::twist_load] = r[20];
+void set_rotor_part(const StateLayout& L, State& x, const RotorVector& r) {
+  const int nb = 4 * L.blade_count;
+  x.segment(idx::blades, nb) = r.head(nb);
+  x.segment<3>(L.inflow()) = r.segment<3>(nb);
+  x[L.tail_inflow()] = r[nb + 3];
+  x[L.twist_load()] = r[nb + 4];
 }
 
 namespace {
 
-using Vec20 = Eigen::Matrix<double, kRotorStates, 1>;
 constexpr double kTwistLoadScale = 1e4;  ///< N: the dynamic-twist load's residual and step scale
 
 /// Rotor part after one passage, blades renumbered so that a periodic rotor maps onto its start.
-Vec20 shifted_rotor(const State& x_end) {
-  Vec20 r = rotor_part(x_end);
-  Vec20 s = r;
-  for (int k = 0; k < kBlades; ++k) s.segment<4>(4 * ((k + 1) % kBlades)) = r.segment<4>(4 * k);
+RotorVector shifted_rotor(const StateLayout& L, const State& x_end) {
+  const RotorVector r = rotor_part(L, x_end);
+  RotorVector s = r;
+  const int n = L.blade_count;
+  for (int k = 0; k < n; ++k) s.segment<4>(4 * ((k + 1) % n)) = r.segment<4>(4 * k);
   return s;
 }
 
@@ -45,11 +47,12 @@ StickInputs controls_of(const Eigen::VectorXd& z) { return {z[0], z[1], z[2], z[
 
 }  // namespace
 
-Trimmer::Trimmer(const Uh60aModel& model, const AirVelocityField* field, TrimSettings settings)
+Trimmer::Trimmer(const Aircraft& model, const AirVelocityField* field, TrimSettings settings)
     : m_model(model), m_field(field), m_settings(settings) {}
 
 Trimmer::Passage Trimmer::passage(const State& x0, const StickInputs& u) const {
-  const double period = 2.0 * std::numbers::pi / (kBlades * m_model.data().rotor.omega);
+  const StateLayout& L = m_model.layout();
+  const double period = 2.0 * std::numbers::pi / (L.blade_count * m_model.rotor_speed());
   const int n = m_settings.steps_per_passage;
   const double h = period / n;
   State x = x0;
@@ -61,7 +64,7 @@ Trimmer::Passage Trimmer::passage(const State& x0, const StickInputs& u) const {
     State d = m_model.derivative(tt, s, u, m_field, o);
     acc.head<3>() = d.segment<3>(idx::velocity);
     acc.tail<3>() = d.segment<3>(idx::rate);
-    d.head<13>().setZero();  // body held at the trim condition
+    d.head<idx::body_count>().setZero();  // body held at the trim condition
     return d;
   };
   for (int i = 0; i < n; ++i) {
@@ -81,25 +84,27 @@ Trimmer::Passage Trimmer::passage(const State& x0, const StickInputs& u) const {
     t += h;
   }
   p.mean_acceleration /= period;
-  p.periodicity = shifted_rotor(x) - rotor_part(x0);
+  p.periodicity = shifted_rotor(L, x) - rotor_part(L, x0);
   return p;
 }
 
 TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) const {
-  constexpr int nz = 6 + kRotorStates;
+  const StateLayout& L = m_model.layout();
+  const int nr = L.rotor_states(), nz = 6 + nr;
   Eigen::VectorXd z(nz);
   State base = m_model.initial_state(target.position, 0, 0, target.heading, target.velocity_earth);
   if (guess) {
     z << guess->controls.lateral_in, guess->controls.longitudinal_in, guess->controls.collective_in,
-        guess->controls.pedal_in, guess->roll, guess->pitch, rotor_part(guess->state);
+        guess->controls.pedal_in, guess->roll, guess->pitch, rotor_part(L, guess->state);
   } else {
-    z << 5.0, 5.0, 5.0, 2.69, 0.0, 0.0, rotor_part(base);
+    const StickInputs u0 = m_model.trim_guess();
+    z << u0.lateral_in, u0.longitudinal_in, u0.collective_in, u0.pedal_in, 0.0, 0.0, rotor_part(L, base);
   }
   auto build = [&](const Eigen::VectorXd& zz) {
     State x = m_model.initial_state(target.position, zz[4], zz[5], target.heading, target.velocity_earth);
-    set_rotor_part(x, zz.tail<kRotorStates>());
-    x[idx::azimuth] = 0.0;
-    if (!m_model.options().pitt_peters) x.segment<3>(idx::inflow).setZero();
+    set_rotor_part(L, x, zz.tail(nr));
+    x[L.azimuth()] = 0.0;
+    if (!m_model.options().pitt_peters) x.segment<3>(L.inflow()).setZero();
     return x;
   };
   auto residual = [&](const Eigen::VectorXd& zz) {
@@ -113,7 +118,7 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
   for (int i = 0; i < (guess ? 2 : m_settings.relaxation_passages); ++i) {
     const State x = build(z);
     const Passage p = passage(x, controls_of(z));
-    z.tail<kRotorStates>() += p.periodicity;
+    z.tail(nr) += p.periodicity;
   }
   Eigen::VectorXd r = residual(z);
   int it = 0;
@@ -162,7 +167,7 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
   res.state = build(z);
   res.residual = r;
   res.max_acceleration_residual = r.head<6>().lpNorm<Eigen::Infinity>();
-  res.max_periodicity_residual = r.tail<kRotorStates>().lpNorm<Eigen::Infinity>();
+  res.max_periodicity_residual = r.tail(nr).lpNorm<Eigen::Infinity>();
   res.iterations = it;
   res.converged = ok;
   const Passage p = passage(res.state, res.controls);
@@ -172,14 +177,15 @@ TrimResult Trimmer::trim(const TrimTarget& target, const TrimResult* guess) cons
   res.tail_torque = p.tail_torque;
   res.torque = p.torque;
   res.stabilator = p.stabilator;
-  res.lambda0 = res.state[idx::inflow];
+  res.lambda0 = res.state[L.inflow()];
   double b0 = 0, b1c = 0, b1s = 0;
-  for (int k = 0; k < kBlades; ++k) {
-    const double psi = 2 * std::numbers::pi * k / kBlades;
-    const double b = res.state[idx::blades + 4 * k];
-    b0 += b / kBlades;
-    b1c += 2 * b * std::cos(psi) / kBlades;
-    b1s += 2 * b * std::sin(psi) / kBlades;
+  const int nblades = L.blade_count;
+  for (int k = 0; k < nblades; ++k) {
+    const double psi = 2 * std::numbers::pi * k / nblades;
+    const double b = res.state[L.blade(k)];
+    b0 += b / nblades;
+    b1c += 2 * b * std::cos(psi) / nblades;
+    b1s += 2 * b * std::sin(psi) / nblades;
   }
   res.coning = b0;
   res.flap_1c = b1c;
@@ -192,15 +198,17 @@ Trimmer::Linear Trimmer::linearise(const TrimResult& trim) const {
   const State x0 = trim.state;
   const Vec3 e0 = euler_angles(x0);
   // rotor Jacobian of the periodicity (body and controls at the trim)
-  Eigen::Matrix<double, kRotorStates, kRotorStates> Jr;
+  const StateLayout& L = m_model.layout();
+  const int nr = L.rotor_states();
+  Eigen::MatrixXd Jr(nr, nr);
   {
-    const Vec20 p0 = passage(x0, trim.controls).periodicity;
-    for (int j = 0; j < kRotorStates; ++j) {
+    const RotorVector p0 = passage(x0, trim.controls).periodicity;
+    for (int j = 0; j < nr; ++j) {
       State xp = x0;
-      Vec20 r = rotor_part(xp);
-      const double hstep = j == kRotorStates - 1 ? 1e-7 * kTwistLoadScale : 1e-7;
+      RotorVector r = rotor_part(L, xp);
+      const double hstep = j == nr - 1 ? 1e-7 * kTwistLoadScale : 1e-7;
       r[j] += hstep;
-      set_rotor_part(xp, r);
+      set_rotor_part(L, xp, r);
       Jr.col(j) = (passage(xp, trim.controls).periodicity - p0) / hstep;
     }
   }
@@ -213,9 +221,9 @@ Trimmer::Linear Trimmer::linearise(const TrimResult& trim) const {
     const StickInputs u{du[0], du[1], du[2], du[3]};
     Passage p = passage(x, u);
     for (int i = 0; i < 8 && p.periodicity.lpNorm<Eigen::Infinity>() > 1e-13; ++i) {
-      Vec20 r = rotor_part(x);
+      RotorVector r = rotor_part(L, x);
       r -= Jr_qr.solve(p.periodicity);
-      set_rotor_part(x, r);
+      set_rotor_part(L, x, r);
       p = passage(x, u);
     }
     Vec9 f;

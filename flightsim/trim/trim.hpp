@@ -3,7 +3,7 @@
 // linearisation about a trim.
 //
 // Trim unknowns: the four sticks, roll and pitch (heading and the flight-path
-// velocity are given), and the rotor's 21 states at azimuth 0 (4 x flap, lag
+// velocity are given), and the rotor's states at azimuth 0 (N blades x flap, lag
 // and rates; Pitt-Peters lambda0, 1s, 1c; tail-rotor inflow; dynamic-twist load,
 // its residual scaled by 1e4 N). Residuals: the
 // six body accelerations averaged over one blade passage (azimuth 0 to 2 pi/N,
@@ -22,7 +22,7 @@
 #include <Eigen/Dense>
 #include <string>
 
-#include "flightsim/model/uh60a_model.hpp"
+#include "flightsim/model/aircraft.hpp"
 
 namespace rotorship::flightsim {
 
@@ -43,7 +43,7 @@ struct TrimResult {
   StickInputs controls;
   double roll = 0, pitch = 0;
   State state;                   ///< periodic state at azimuth 0 (body at the trim condition)
-  Eigen::VectorXd residual;      ///< [6 mean accelerations (m/s^2, rad/s^2), 20 periodicity]
+  Eigen::VectorXd residual;      ///< [6 mean accelerations (m/s^2, rad/s^2), rotor_states() periodicity]
   double max_acceleration_residual = 0;  ///< max |mean acceleration| component
   double max_periodicity_residual = 0;
   int iterations = 0;
@@ -55,7 +55,7 @@ struct TrimResult {
 
 class Trimmer {
  public:
-  Trimmer(const Uh60aModel& model, const AirVelocityField* field, TrimSettings settings = {});
+  Trimmer(const Aircraft& model, const AirVelocityField* field, TrimSettings settings = {});
   /// Throws std::runtime_error naming the condition if Newton does not converge.
   TrimResult trim(const TrimTarget& target, const TrimResult* guess = nullptr) const;
 
@@ -72,19 +72,19 @@ class Trimmer {
   /// body state and controls (exposed for tests).
   struct Passage {
     Eigen::Matrix<double, 6, 1> mean_acceleration;
-    Eigen::Matrix<double, kRotorStates, 1> periodicity;
+    RotorVector periodicity;
     double thrust = 0, ct = 0, tail_thrust = 0, tail_torque = 0, torque = 0, stabilator = 0;
   };
   Passage passage(const State& x0, const StickInputs& u) const;
 
  private:
-  const Uh60aModel& m_model;
+  const Aircraft& m_model;
   const AirVelocityField* m_field;
   TrimSettings m_settings;
 };
 
-/// Rotor states (20) <-> the state vector.
-Eigen::Matrix<double, kRotorStates, 1> rotor_part(const State& x);
-void set_rotor_part(State& x, const Eigen::Matrix<double, kRotorStates, 1>& r);
+/// The rotor states (layout.rotor_states()) <-> the state vector.
+RotorVector rotor_part(const StateLayout& layout, const State& x);
+void set_rotor_part(const StateLayout& layout, State& x, const RotorVector& r);
 
 }  // namespace rotorship::flightsim

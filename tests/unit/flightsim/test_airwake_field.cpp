@@ -8,6 +8,7 @@
 
 #include "coupling/airwake/airwake_writer.hpp"
 #include "coupling/units/units.hpp"
+#include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/gust/airwake_field.hpp"
 #include "flightsim/trim/trim.hpp"
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "coupling/units/units.hpp"
+#include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/airframe/fuselage.hpp"
 #include "flightsim/airframe/tail_surface.hpp"
 #include "flightsim/inflow/pitt_peters.hpp"
@@ -124,7 +125,7 @@ TEST_CASE("Blade-element momentum theory on the same data gives the trim's blade
   // BEMT's power is above the trim's, by a few per cent for this twist.
   const Hover& h = hover();
   const double theta0 = mix_controls(h.data.mixing, h.trim.controls).theta0;
-  const double tip = -3.0e-4 * (h.trim.state[idx::twist_load] / un::lbf) * un::deg;  // KVDT in hover
+  const double tip = -3.0e-4 * (h.trim.state[h.model.layout().twist_load()] / un::lbf) * un::deg;  // KVDT in hover
   HoverBemtInput in;
   in.theta0 = theta0;
   in.elastic_tip_twist = tip;

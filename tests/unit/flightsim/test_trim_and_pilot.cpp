@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "coupling/units/units.hpp"
+#include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/gust/air_velocity_field.hpp"
 #include "flightsim/model/simulation.hpp"
 #include "flightsim/pilot/pilot_model.hpp"

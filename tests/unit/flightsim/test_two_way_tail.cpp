@@ -37,7 +37,7 @@ TEST_CASE("Two-way: the tail disk's own induced flow in the CFD sample is not co
   std::vector<Vec3> pts;
   model.sample_points(x, pts);
   const Vec3 hub = pts[pts.size() - 3];  // segments, then fuselage, tail rotor, stabilator, fin
-  const double lambda_i = x[idx::tail_inflow];
+  const double lambda_i = x[model.layout().tail_inflow()];
   REQUIRE(lambda_i > 0.02);
   const Vec3 axis_earth = body_to_earth(x) * model.tail_rotor().thrust_axis();
   const Vec3 induced = -lambda_i * data.tail.omega * data.tail.radius * axis_earth;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "coupling/units/units.hpp"
+#include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/math/rk4.hpp"
 #include "flightsim/model/simulation.hpp"
 #include "flightsim/trim/trim.hpp"
