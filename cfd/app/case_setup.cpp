@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "coupling/wind/wind_keys.hpp"
+
 
 namespace rotorship::cfd::app {
 
@@ -13,13 +15,7 @@ CaseSetup read_case_setup(const casefile::CaseFile& c) {
   s.density = c.quantity("atmosphere.density");
   s.pressure = c.quantity("atmosphere.pressure");
   s.params.gas.gamma = c.quantity("atmosphere.gamma");
-  s.wind.speed = c.quantity("wind.speed");
-  s.wind.from_direction = c.quantity("wind.from_direction");
-  s.wind.kind = bc::WindProfile::parse_kind(c.text("wind.profile"));
-  s.wind.reference_height = c.quantity("wind.reference_height");
-  s.wind.power_law_exponent = c.quantity("wind.power_law_exponent");
-  s.wind.roughness_length = c.quantity("wind.roughness_length");
-  s.wind.ground_z = 0.0;  // generated domains stand on the ground plane z = 0 (cfd/mesh)
+  s.wind = wind::read_wind_profile(c);  // generated domains stand on the ground plane z = 0 (cfd/mesh)
 
   const double a = std::sqrt(s.params.gas.gamma * s.pressure / s.density);
   s.params.fixed_dt = c.has("cfd.time_step") ? c.quantity("cfd.time_step") : 0.0;

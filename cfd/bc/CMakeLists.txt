@@ -8,4 +8,4 @@ add_library(rotorship_cfd_bc
   builtin_boundary_conditions.cpp
 )
 target_include_directories(rotorship_cfd_bc PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotorship_cfd_bc PUBLIC rotorship_case)
+target_link_libraries(rotorship_cfd_bc PUBLIC rotorship_case rotorship_wind)

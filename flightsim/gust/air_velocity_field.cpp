@@ -7,35 +7,16 @@
 
 namespace rotorship::flightsim {
 
-SteadyWind::SteadyWind(SteadyWindParams p) : m_p(p) {
-  // blowing FROM direction d means moving TOWARDS d + 180 deg
-  m_dir = Vec3(-std::cos(p.from_direction), -std::sin(p.from_direction), 0.0);
-  if (p.profile != WindProfile::uniform && !(p.reference_height > 0))
-    throw std::invalid_argument("wind.reference_height must be > 0 for a power-law or log-law profile");
-  if (p.profile == WindProfile::log_law && !(p.roughness_length > 0 && p.roughness_length < p.reference_height))
-    throw std::invalid_argument("wind.roughness_length must be > 0 and below wind.reference_height for a log-law profile");
-}
+SteadyWind::SteadyWind(wind::WindProfile p) : m_p(p) { m_p.check(); }
 
 Vec3 SteadyWind::at(const Vec3& point) const {
-  const double h = -point.z();
-  double factor = 1.0;
-  switch (m_p.profile) {
-    case WindProfile::uniform: break;
-    case WindProfile::power_law:
-      factor = h > 0 ? std::pow(h / m_p.reference_height, m_p.power_law_exponent) : 0.0;
-      break;
-    case WindProfile::log_law:
-      factor = h > m_p.roughness_length
-                   ? std::log(h / m_p.roughness_length) / std::log(m_p.reference_height / m_p.roughness_length)
-                   : 0.0;
-      break;
-  }
-  return m_p.speed * factor * m_dir;
+  const auto u = m_p.velocity_at_z(point.z());
+  return Vec3(u[0], u[1], u[2]);
 }
 
 void SteadyWind::sample(std::span<const Vec3> points, double, std::span<Vec3> out) const {
-  if (m_p.profile == WindProfile::uniform) {
-    const Vec3 v = m_p.speed * m_dir;
+  if (m_p.kind == wind::WindProfile::Kind::uniform) {
+    const Vec3 v = at(Vec3::Zero());
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = v;
     return;
   }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/wind/wind_profile.hpp"
 #include "flightsim/math/vec.hpp"
 
 namespace rotorship::flightsim {
@@ -27,30 +28,16 @@ class AirVelocityField {
   virtual std::string describe() const = 0;
 };
 
-/// Atmospheric wind profile: speed at height h above the ground (h = -z).
-enum class WindProfile { uniform, power_law, log_law };
-
-struct SteadyWindParams {
-  double speed = 0;              ///< m/s at the reference height
-  double from_direction = 0;     ///< rad, meteorological: the direction it blows FROM, clockwise from North
-  WindProfile profile = WindProfile::uniform;
-  double reference_height = 10;  ///< m
-  double power_law_exponent = 1.0 / 7.0;
-  double roughness_length = 0.03;  ///< m
-};
-
-/// Steady wind, optionally with an atmospheric boundary-layer profile:
-///   power law: V(h) = V_ref (h/h_ref)^n;  log law: V(h) = V_ref ln(h/z0)/ln(h_ref/z0).
+/// Steady wind, optionally with an atmospheric boundary-layer profile (coupling/wind).
 class SteadyWind final : public AirVelocityField {
  public:
-  explicit SteadyWind(SteadyWindParams p);
+  explicit SteadyWind(wind::WindProfile p);  ///< throws std::invalid_argument for a profile it cannot use
   void sample(std::span<const Vec3> points, double time, std::span<Vec3> out) const override;
   std::string describe() const override;
   Vec3 at(const Vec3& point) const;
 
  private:
-  SteadyWindParams m_p;
-  Vec3 m_dir;  ///< unit vector the air moves along
+  wind::WindProfile m_p;
 };
 
 /// A field given by a function (tests, synthetic gusts, a database adapter).

@@ -4,6 +4,7 @@
 
 #include "coupling/case/common_keys.hpp"
 #include "coupling/units/units.hpp"
+#include "coupling/wind/wind_keys.hpp"
 
 namespace rotorship::flightsim {
 
@@ -77,13 +78,7 @@ FlightsimCase read_flightsim_case(const casefile::CaseFile& c) {
   f.cg_wl_in = c.quantity("flightsim.cg_waterline") / units::in;
   f.density = c.quantity("atmosphere.density");
   f.speed_of_sound = c.quantity("flightsim.speed_of_sound");
-  f.wind.speed = c.quantity("wind.speed");
-  f.wind.from_direction = c.quantity("wind.from_direction");
-  const std::string prof = c.text("wind.profile");
-  f.wind.profile = prof == "power-law" ? WindProfile::power_law : prof == "log-law" ? WindProfile::log_law : WindProfile::uniform;
-  f.wind.reference_height = c.quantity("wind.reference_height");
-  f.wind.power_law_exponent = c.quantity("wind.power_law_exponent");
-  f.wind.roughness_length = c.quantity("wind.roughness_length");
+  f.wind = wind::read_wind_profile(c);
   f.initial_position = Vec3(c.quantity("flightsim.initial.north"), c.quantity("flightsim.initial.east"),
                             -c.quantity("flightsim.initial.altitude"));
   f.initial_heading = c.quantity("flightsim.initial.heading");

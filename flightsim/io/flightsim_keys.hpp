@@ -27,7 +27,7 @@ struct FlightsimCase {
   double gross_mass = 0;           ///< kg
   double cg_fs_in = 358.0, cg_wl_in = 248.2;
   double density = 1.225, speed_of_sound = 340.294;
-  SteadyWindParams wind;
+  wind::WindProfile wind;
   Vec3 initial_position = Vec3::Zero();  ///< Earth frame, m (z down)
   double initial_heading = 0;
   double ground_speed = 0, track = 0;    ///< trim flight path, m/s and rad
