@@ -28,18 +28,16 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RotorshipDependencies)
 
-# Where the programs find the data they ship with (UH-60A tables, cases).
+# The source tree, for the tests only: the programs find their data from their
+# own path (cmake/RotorshipInstall.cmake).
 set(ROTORSHIP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(coupling)
 add_subdirectory(cfd)
 add_subdirectory(flightsim)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
-  add_subdirectory(tools)
-endif()
+add_subdirectory(bench)
+add_subdirectory(tools)
+include(RotorshipInstall)
 
 if(ROTORSHIP_BUILD_TESTS)
   enable_testing()

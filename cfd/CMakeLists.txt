@@ -1,7 +1,10 @@
-# rotorship-cfd. Sub-libraries, one per folder; the solver's own folders
-# (flow, flux, bc, time, parallel, io, app) are added below as they appear.
-foreach(sub mesh parallel flux flow bc source time sample io coupled app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+# rotorship-cfd. Sub-libraries, one per folder, in the order they depend on each other.
+add_subdirectory(mesh)
+add_subdirectory(parallel)
+add_subdirectory(flow)
+add_subdirectory(bc)
+add_subdirectory(source)
+add_subdirectory(sample)
+add_subdirectory(io)
+add_subdirectory(coupled)
+add_subdirectory(app)

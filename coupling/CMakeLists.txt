@@ -3,16 +3,16 @@
 #   case/      the case-file schema, reader and its error reports
 #   protocol/  the exchange directory, flags, atomic files, messages, liveness
 #   airwake/   the one-way airwake database: lattice of velocities in time (CFD writes, flight sim reads)
+#   wind/      the wind profile both programs use, and its case keys
+#   resources/ the files the programs ship with, found relative to the running program
 # coupling/ includes neither cfd/ nor flightsim/.
-foreach(sub units case protocol airwake)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+add_subdirectory(units)
+add_subdirectory(case)
+add_subdirectory(protocol)
+add_subdirectory(airwake)
+add_subdirectory(wind)
+add_subdirectory(resources)
 
 add_library(rotorship_coupling INTERFACE)
-foreach(lib rotorship_units rotorship_case rotorship_protocol rotorship_airwake)
-  if(TARGET ${lib})
-    target_link_libraries(rotorship_coupling INTERFACE ${lib})
-  endif()
-endforeach()
+target_link_libraries(rotorship_coupling INTERFACE rotorship_units rotorship_case rotorship_protocol rotorship_airwake
+                                               rotorship_wind rotorship_wind_keys rotorship_resources)

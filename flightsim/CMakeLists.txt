@@ -10,6 +10,7 @@ add_library(rotorship_flightsim_model STATIC
   airframe/fuselage.cpp
   airframe/tail_surface.cpp
   gust/air_velocity_field.cpp
+  model/state.cpp
   model/uh60a_model.cpp
   trim/trim.cpp
   model/simulation.cpp
@@ -18,23 +19,11 @@ add_library(rotorship_flightsim_model STATIC
   io/loads_message.cpp
 )
 target_include_directories(rotorship_flightsim_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotorship_flightsim_model PUBLIC Eigen3::Eigen yaml-cpp rotorship_units)
-target_compile_definitions(rotorship_flightsim_model PRIVATE ROTORSHIP_SOURCE_DIR="${ROTORSHIP_SOURCE_DIR}")
+target_link_libraries(rotorship_flightsim_model PUBLIC Eigen3::Eigen yaml-cpp rotorship_units rotorship_wind rotorship_resources)
 
-# the case-file reading needs coupling/case (rotorship_case)
+# the case file, the exchange protocol and the airwake database (coupling/)
 add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp)
-target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case)
-if(TARGET rotorship_protocol)
-  target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_protocol)
-  target_compile_definitions(rotorship_flightsim_io PUBLIC ROTORSHIP_HAVE_PROTOCOL=1)
-endif()
-if(TARGET rotorship_airwake)
-  target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_airwake)
-  target_compile_definitions(rotorship_flightsim_io PUBLIC ROTORSHIP_HAVE_AIRWAKE=1)
-endif()
+target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case rotorship_wind_keys rotorship_protocol
+                                                    rotorship_airwake)
 
-foreach(sub app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+add_subdirectory(app)

@@ -4,21 +4,30 @@
 #   process       real processes talking through the exchange directory
 #   verification  measured order of accuracy, conservation, exact solutions
 #   regression    end-to-end runs: physical bounds, restart bit-equality, file formats
-# Several test folders register their tests only `if(TARGET ...)` (the
-# components were written side by side). A full build has every one of those
-# targets; a missing one is an error here, so that no test drops out silently.
-foreach(required rotorship-bemt rotorship-bench-flightsim rotorship-case-doc rotorship-cfd rotorship-flightsim
-                 rotorship-session rotorship_airwake
-                 rotorship_case rotorship_cfd_app rotorship_cfd_flow rotorship_protocol rotorship_protocol_case)
-  if(NOT TARGET ${required})
-    message(FATAL_ERROR "tests: target '${required}' is missing, and the tests that need it would not be registered")
-  endif()
-endforeach()
+add_subdirectory(unit/coupling)
+add_subdirectory(unit/protocol)
+add_subdirectory(unit/cfd)
+add_subdirectory(unit/cfd_mesh)
+add_subdirectory(unit/cfd_source)
+add_subdirectory(unit/flightsim)
+add_subdirectory(unit/study)
 
-foreach(kind unit mpi process verification regression)
-  foreach(component coupling protocol cfd cfd_mesh cfd_source flightsim coupled study)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${component}/CMakeLists.txt)
-      add_subdirectory(${kind}/${component})
-    endif()
-  endforeach()
-endforeach()
+add_subdirectory(mpi/cfd)
+add_subdirectory(mpi/cfd_source)
+
+add_subdirectory(process/protocol)
+add_subdirectory(process/cfd_source)
+add_subdirectory(process/flightsim)
+add_subdirectory(process/coupled)
+add_subdirectory(process/study)
+add_subdirectory(process/install)
+add_subdirectory(process/tools)
+
+add_subdirectory(verification/cfd)
+add_subdirectory(verification/cfd_source)
+add_subdirectory(verification/flightsim)
+
+add_subdirectory(regression/coupling)
+add_subdirectory(regression/cfd)
+add_subdirectory(regression/cfd_mesh)
+add_subdirectory(regression/study)

@@ -14,10 +14,8 @@ add_library(rotorship_cfd_mesh
 target_include_directories(rotorship_cfd_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorship_cfd_mesh PUBLIC rotorship_coupling PRIVATE Gmsh::Gmsh)
 
-if(TARGET rotorship_case)
-  target_sources(rotorship_cfd_mesh PRIVATE mesh_keys.cpp mesh_cache.cpp)
-  target_link_libraries(rotorship_cfd_mesh PUBLIC rotorship_case PRIVATE spdlog::spdlog)
+target_sources(rotorship_cfd_mesh PRIVATE mesh_keys.cpp mesh_cache.cpp)
+target_link_libraries(rotorship_cfd_mesh PUBLIC rotorship_case PRIVATE spdlog::spdlog)
 
-  add_executable(rotorship-mesh app/rotorship_mesh.cpp)
-  target_link_libraries(rotorship-mesh PRIVATE rotorship_cfd_mesh rotorship_case CLI11::CLI11 yaml-cpp spdlog::spdlog)
-endif()
+add_executable(rotorship-mesh app/rotorship_mesh.cpp)
+target_link_libraries(rotorship-mesh PRIVATE rotorship_cfd_mesh rotorship_case CLI11::CLI11 yaml-cpp spdlog::spdlog)

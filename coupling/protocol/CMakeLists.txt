@@ -34,7 +34,5 @@ target_link_libraries(rotorship-exchange-peer PRIVATE rotorship_protocol_payload
 
 # Options from the case file's coupling.* keys and the case hash; only where the
 # case-file reader is built.
-if(TARGET rotorship_case)
-  add_library(rotorship_protocol_case STATIC case_options.cpp)
-  target_link_libraries(rotorship_protocol_case PUBLIC rotorship_protocol rotorship_case)
-endif()
+add_library(rotorship_protocol_case STATIC case_options.cpp)
+target_link_libraries(rotorship_protocol_case PUBLIC rotorship_protocol rotorship_case)

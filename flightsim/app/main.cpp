@@ -10,25 +10,151 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
-#include "coupling/units/units.hpp"
-#include "flightsim/io/flightsim_keys.hpp"
-#include "flightsim/io/history_writer.hpp"
-#include "flightsim/model/simulation.hpp"
-#include "flightsim/trim/trim.hpp"
-#include "flightsim/io/loads_message.hpp"
-#ifdef ROTORSHIP_HAVE_PROTOCOL
 #include "coupling/protocol/output_directory.hpp"
 #include "coupling/protocol/participant.hpp"
 #include "coupling/protocol/process_clock.hpp"
-#endif
-#include <memory>
-#ifdef ROTORSHIP_HAVE_AIRWAKE
+#include "coupling/resources/shared_data.hpp"
+#include "coupling/units/units.hpp"
 #include "flightsim/gust/airwake_field.hpp"
-#endif
+#include "flightsim/io/flightsim_keys.hpp"
+#include "flightsim/io/history_writer.hpp"
+#include "flightsim/io/loads_message.hpp"
+#include "flightsim/model/simulation.hpp"
+#include "flightsim/model/uh60a_model.hpp"
+#include "flightsim/trim/trim.hpp"
 
 namespace fs = rotorship::flightsim;
+namespace rp = rotorship::protocol;
 namespace un = rotorship::units;
+
+namespace {
+
+/// The UH-60A of the case (mass, CG, atmosphere, options of the mode).
+fs::Uh60aModel make_aircraft(const fs::FlightsimCase& c) {
+  const auto data = fs::load_uh60a_data(c.aircraft_data.empty() ? fs::default_uh60a_directory()
+                                                                  : std::filesystem::path(c.aircraft_data));
+  fs::AircraftConfig cfg;
+  cfg.gross_mass = c.gross_mass;
+  cfg.cg_station_in = {c.cg_fs_in, c.cg_wl_in};
+  cfg.density = c.density;
+  cfg.speed_of_sound = c.speed_of_sound;
+  fs::ModelOptions opt;
+  opt.ground_effect = c.ground_effect && c.mode == "none";
+  opt.yawed_flow = c.yawed_flow;
+  return fs::Uh60aModel(data, cfg, opt);
+}
+
+/// Trims at the first waypoint, prints the trim and writes linear_model.txt.
+fs::TrimResult trim_and_report(const fs::Trimmer& trimmer, const fs::FlightsimCase& c, const std::string& out_dir) {
+  fs::TrimTarget target;
+  target.position = c.waypoints.front().position;
+  target.heading = c.waypoints.front().heading;
+  target.velocity_earth = c.ground_speed * fs::Vec3(std::cos(c.track), std::sin(c.track), 0.0);
+  const fs::TrimResult trim = trimmer.trim(target);
+  std::printf("trim (%s, %.0f lb, %.1f kt ground speed, wind %.1f kt from %.0f deg), %d Newton iterations\n",
+              c.name.c_str(), c.gross_mass / un::lb, c.ground_speed * un::per_kt, c.wind.speed * un::per_kt,
+              c.wind.from_direction * un::per_deg, trim.iterations);
+  std::printf("  controls: lateral %.3f in, longitudinal %.3f in, collective %.3f in, pedals %.3f in\n",
+              trim.controls.lateral_in, trim.controls.longitudinal_in, trim.controls.collective_in,
+              trim.controls.pedal_in);
+  std::printf("  attitude: roll %.3f deg, pitch %.3f deg; thrust %.0f lbf, lambda0 %.4f, tail rotor %.0f lbf\n",
+              trim.roll * un::per_deg, trim.pitch * un::per_deg, trim.thrust / un::lbf, trim.lambda0,
+              trim.tail_thrust / un::lbf);
+  std::printf("  residuals: max mean acceleration %.2e, max periodicity %.2e\n", trim.max_acceleration_residual,
+              trim.max_periodicity_residual);
+  const auto lin = trimmer.linearise(trim);
+  std::ofstream(std::filesystem::path(out_dir) / "linear_model.txt") << fs::Trimmer::format_linear(lin);
+  std::printf("  eigenvalues (1/s):");
+  for (int i = 0; i < lin.eigenvalues.size(); ++i)
+    std::printf(" %.3f%+.3fi", lin.eigenvalues[i].real(), lin.eigenvalues[i].imag());
+  std::printf("\n  linear model: %s\n", (std::filesystem::path(out_dir) / "linear_model.txt").c_str());
+  return trim;
+}
+
+/// Two-way: joins the exchange and sends the trim (nullptr in the other modes).
+std::unique_ptr<rp::Participant> join_exchange(const fs::FlightsimCase& c, const rotorship::casefile::CaseFile& cf,
+                                               const std::string& out_dir, const fs::Aircraft& aircraft,
+                                               const fs::TrimResult& trim, const fs::AirVelocityField& wind) {
+  if (c.mode != "two-way") return nullptr;
+  const std::filesystem::path dir =
+      c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
+  rp::ParticipantOptions po;
+  po.peer_timeout = c.peer_timeout;
+  po.startup_timeout = c.startup_timeout;
+  po.startup_clock_start = rp::process_start_time();
+  po.case_hash = cf.content_hash();
+  po.coupling_step = c.step;
+  po.shared_group = cf.text("coupling.shared_group");
+  std::printf("two-way: joining the exchange in %s\n", dir.c_str());
+  auto peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
+  peer->send_trim(fs::make_loads_message(aircraft, trim.state, trim.controls, &wind, 0.0, -1, c.step));
+  return peer;
+}
+
+/// One-way: the airwake database of the case (nullptr in the other modes).
+std::unique_ptr<fs::AirwakeField> open_airwake(const fs::FlightsimCase& c, const rotorship::casefile::CaseFile& cf) {
+  if (c.mode != "one-way") return nullptr;
+  if (c.airwake_database.empty())
+    throw std::runtime_error(cf.where("coupling.airwake_database") + ": mode one-way needs coupling.airwake_database");
+  std::filesystem::path db = c.airwake_database;
+  if (db.is_relative() && !std::filesystem::exists(db)) db = cf.path().parent_path() / db;
+  auto airwake = std::make_unique<fs::AirwakeField>(fs::AirwakeField::open(db, false));
+  std::printf("%s (trimmed in the steady wind)\n", airwake->describe().c_str());
+  return airwake;
+}
+
+/// Flies the case from the trim: pilot, history, and in two-way the exchange every step.
+void fly(const fs::FlightsimCase& c, const fs::Aircraft& aircraft, const fs::TrimResult& trim,
+         const fs::AirVelocityField& wind, const fs::AirVelocityField* flight_field, rp::Participant* peer,
+         const std::string& out_dir) {
+  fs::ExchangedVelocities exchanged;
+  fs::Simulation sim(aircraft, flight_field, trim.state, c.step, c.substeps);
+  fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
+  fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
+  const long n_steps = std::lround(c.duration / c.step);
+  const long every = std::max(1L, std::lround(c.output_interval / c.step));
+  fs::StickInputs u = trim.controls;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto last_print = wall0;
+  for (long n = 0; n <= n_steps; ++n) {
+    const fs::State& x = sim.state();
+    if (c.pilot_on)
+      u = pilot.controls(sim.time(), sim.position(), sim.velocity_earth(), fs::euler_angles(x),
+                         x.segment<3>(fs::idx::rate), c.step);
+    if (n % every == 0) hist.write(sim.time(), x, u, sim.outputs(u));
+    if (n == n_steps) break;
+    if (peer)
+      peer->send_loads(fs::make_loads_message(aircraft, x, u, n == 0 ? &wind : &exchanged, sim.time(), n, c.step));
+    sim.step(u);
+    if (peer) {
+      exchanged.set(fs::to_vectors(peer->receive_velocities(n)));
+      sim.set_field(&exchanged);  // from step 1 on: the CFD's velocities, one step behind (the paper's staggering)
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print > std::chrono::seconds(1) || n + 1 == n_steps) {
+      const double wall = std::chrono::duration<double>(now - wall0).count();
+      const double rate = (n + 1) / std::max(wall, 1e-9);
+      std::fprintf(stderr, "\r  t = %7.2f s of %.2f s, %8.0f steps/s, ETA %5.1f s ", sim.time(), c.duration, rate,
+                   (n_steps - n - 1) / rate);
+      last_print = now;
+    }
+  }
+  std::fprintf(stderr, "\n");
+  hist.close();
+}
+
+/// history.png from history.csv with the shipped plot script.
+void plot(const fs::FlightsimCase& c, const std::string& out_dir) {
+  const std::string script = rotorship::resources::shared_data("flightsim/io/plot_history.py").string();
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir + "/history.csv' '" + out_dir +
+                          "/history.png' '" + c.name + " (" + c.mode + ")'";
+  if (std::system(cmd.c_str()) == 0) std::printf("plot: %s/history.png\n", out_dir.c_str());
+  else std::fprintf(stderr, "warning: the plot failed (%s)\n", cmd.c_str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"rotorship-flightsim: UH-60A flight dynamics (GENHEL-style)"};
@@ -50,138 +176,19 @@ int main(int argc, char** argv) {
     if (!exchange_dir.empty()) c.exchange_dir = exchange_dir;
     if (!airwake_database.empty()) c.airwake_database = airwake_database;
     if (out_dir.empty()) out_dir = "out/" + c.name;
-#ifdef ROTORSHIP_HAVE_PROTOCOL
-    rotorship::protocol::make_output_directory(out_dir);  // 0750; a world-writable one is refused
-#else
-    std::filesystem::create_directories(out_dir);
-#endif
-#ifndef ROTORSHIP_HAVE_AIRWAKE
-    if (c.mode == "one-way")
-      throw std::runtime_error("mode one-way: this build has no airwake database reader (target rotorship_airwake)");
-#endif
-#ifndef ROTORSHIP_HAVE_PROTOCOL
-    if (c.mode == "two-way")
-      throw std::runtime_error("mode two-way: this build has no coupling/protocol (target rotorship_protocol)");
-#endif
+    rp::make_output_directory(out_dir);  // 0750; a world-writable one is refused
 
-    const auto data = fs::load_uh60a_data(c.aircraft_data.empty() ? fs::default_uh60a_directory()
-                                                                    : std::filesystem::path(c.aircraft_data));
-    fs::AircraftConfig cfg;
-    cfg.gross_mass = c.gross_mass;
-    cfg.cg_station_in = {c.cg_fs_in, c.cg_wl_in};
-    cfg.density = c.density;
-    cfg.speed_of_sound = c.speed_of_sound;
-    fs::ModelOptions opt;
-    opt.ground_effect = c.ground_effect && c.mode == "none";
-    opt.yawed_flow = c.yawed_flow;
-    const fs::Uh60aModel model(data, cfg, opt);
+    const fs::Uh60aModel aircraft = make_aircraft(c);
     const fs::SteadyWind wind(c.wind);
-
-    fs::TrimTarget target;
-    target.position = c.waypoints.front().position;
-    target.heading = c.waypoints.front().heading;
-    target.velocity_earth = c.ground_speed * fs::Vec3(std::cos(c.track), std::sin(c.track), 0.0);
-    const fs::Trimmer trimmer(model, &wind);
-    const fs::TrimResult trim = trimmer.trim(target);
-    std::printf("trim (%s, %.0f lb, %.1f kt ground speed, wind %.1f kt from %.0f deg), %d Newton iterations\n",
-                c.name.c_str(), c.gross_mass / un::lb, c.ground_speed * un::per_kt, c.wind.speed * un::per_kt,
-                c.wind.from_direction * un::per_deg, trim.iterations);
-    std::printf("  controls: lateral %.3f in, longitudinal %.3f in, collective %.3f in, pedals %.3f in\n",
-                trim.controls.lateral_in, trim.controls.longitudinal_in, trim.controls.collective_in,
-                trim.controls.pedal_in);
-    std::printf("  attitude: roll %.3f deg, pitch %.3f deg; thrust %.0f lbf, lambda0 %.4f, tail rotor %.0f lbf\n",
-                trim.roll * un::per_deg, trim.pitch * un::per_deg, trim.thrust / un::lbf, trim.lambda0,
-                trim.tail_thrust / un::lbf);
-    std::printf("  residuals: max mean acceleration %.2e, max periodicity %.2e\n", trim.max_acceleration_residual,
-                trim.max_periodicity_residual);
-    {
-      const auto lin = trimmer.linearise(trim);
-      std::ofstream(std::filesystem::path(out_dir) / "linear_model.txt") << fs::Trimmer::format_linear(lin);
-      std::printf("  eigenvalues (1/s):");
-      for (int i = 0; i < lin.eigenvalues.size(); ++i)
-        std::printf(" %.3f%+.3fi", lin.eigenvalues[i].real(), lin.eigenvalues[i].imag());
-      std::printf("\n  linear model: %s\n", (std::filesystem::path(out_dir) / "linear_model.txt").c_str());
-    }
-
-#ifdef ROTORSHIP_HAVE_PROTOCOL
-    namespace rp = rotorship::protocol;
-    std::unique_ptr<rp::Participant> peer;
-    fs::ExchangedVelocities exchanged;
-    if (c.mode == "two-way") {
-      const std::filesystem::path dir =
-          c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
-      rp::ParticipantOptions po;
-      po.peer_timeout = c.peer_timeout;
-      po.startup_timeout = c.startup_timeout;
-      po.startup_clock_start = rp::process_start_time();
-      po.case_hash = cf.content_hash();
-      po.coupling_step = c.step;
-      po.shared_group = cf.text("coupling.shared_group");
-      std::printf("two-way: joining the exchange in %s\n", dir.c_str());
-      peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
-      peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
-    }
-#endif
-    const fs::AirVelocityField* flight_field = &wind;
-#ifdef ROTORSHIP_HAVE_AIRWAKE
-    std::unique_ptr<fs::AirwakeField> airwake;
-    if (c.mode == "one-way") {
-      if (c.airwake_database.empty())
-        throw std::runtime_error(cf.where("coupling.airwake_database") + ": mode one-way needs coupling.airwake_database");
-      std::filesystem::path db = c.airwake_database;
-      if (db.is_relative() && !std::filesystem::exists(db)) db = cf.path().parent_path() / db;
-      airwake = std::make_unique<fs::AirwakeField>(fs::AirwakeField::open(db, false));
-      flight_field = airwake.get();
-      std::printf("%s (trimmed in the steady wind)\n", airwake->describe().c_str());
-    }
-#endif
-    fs::Simulation sim(model, flight_field, trim.state, c.step, c.substeps);
-    fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
-    fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
-    const long n_steps = std::lround(c.duration / c.step);
-    const long every = std::max(1L, std::lround(c.output_interval / c.step));
-    fs::StickInputs u = trim.controls;
-    const auto wall0 = std::chrono::steady_clock::now();
-    auto last_print = wall0;
-    for (long n = 0; n <= n_steps; ++n) {
-      const fs::State& x = sim.state();
-      if (c.pilot_on)
-        u = pilot.controls(sim.time(), sim.position(), sim.velocity_earth(), fs::euler_angles(x),
-                           x.segment<3>(fs::idx::rate), c.step);
-      if (n % every == 0) hist.write(sim.time(), x, u, sim.outputs(u));
-      if (n == n_steps) break;
-#ifdef ROTORSHIP_HAVE_PROTOCOL
-      if (peer) peer->send_loads(fs::make_loads_message(model, x, u, n == 0 ? static_cast<const fs::AirVelocityField*>(&wind) : &exchanged, sim.time(), n, c.step));
-#endif
-      sim.step(u);
-#ifdef ROTORSHIP_HAVE_PROTOCOL
-      if (peer) {
-        exchanged.set(fs::to_vectors(peer->receive_velocities(n)));
-        sim.set_field(&exchanged);  // from step 1 on: the CFD's velocities, one step behind (the paper's staggering)
-      }
-#endif
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_print > std::chrono::seconds(1) || n + 1 == n_steps) {
-        const double wall = std::chrono::duration<double>(now - wall0).count();
-        const double rate = (n + 1) / std::max(wall, 1e-9);
-        std::fprintf(stderr, "\r  t = %7.2f s of %.2f s, %8.0f steps/s, ETA %5.1f s ", sim.time(), c.duration, rate,
-                     (n_steps - n - 1) / rate);
-        last_print = now;
-      }
-    }
-    std::fprintf(stderr, "\n");
-    hist.close();
-#ifdef ROTORSHIP_HAVE_PROTOCOL
+    const fs::Trimmer trimmer(aircraft, &wind);
+    const fs::TrimResult trim = trim_and_report(trimmer, c, out_dir);
+    const std::unique_ptr<rp::Participant> peer = join_exchange(c, cf, out_dir, aircraft, trim, wind);
+    const std::unique_ptr<fs::AirwakeField> airwake = open_airwake(c, cf);
+    const fs::AirVelocityField* flight_field = airwake ? static_cast<const fs::AirVelocityField*>(airwake.get()) : &wind;
+    fly(c, aircraft, trim, wind, flight_field, peer.get(), out_dir);
     if (peer) peer->finish(rp::ExitStatus::ok, "flight simulation finished");
-#endif
     std::printf("history: %s\n", (std::filesystem::path(out_dir) / "history.csv").c_str());
-    if (!no_plot) {
-      const std::string script = std::string(ROTORSHIP_SOURCE_DIR) + "/flightsim/io/plot_history.py";
-      const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir + "/history.csv' '" + out_dir +
-                              "/history.png' '" + c.name + " (" + c.mode + ")'";
-      if (std::system(cmd.c_str()) == 0) std::printf("plot: %s/history.png\n", out_dir.c_str());
-      else std::fprintf(stderr, "warning: the plot failed (%s)\n", cmd.c_str());
-    }
+    if (!no_plot) plot(c, out_dir);
     return 0;
   } catch (const rotorship::casefile::CaseError& e) {
     std::fprintf(stderr, "rotorship-flightsim: case file errors:\n%s\n", e.what());

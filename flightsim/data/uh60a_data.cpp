@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coupling/resources/shared_data.hpp"
 #include "coupling/units/units.hpp"
 
 namespace rotorship::flightsim {
@@ -203,27 +204,16 @@ Table1D yaml_table(const Params& p, const std::string& grid, const std::string& 
   return Table1D(x, y, name);
 }
 
-}  // namespace
-
-std::filesystem::path default_uh60a_directory() {
-#ifdef ROTORSHIP_SOURCE_DIR
-  return std::filesystem::path(ROTORSHIP_SOURCE_DIR) / "flightsim" / "data" / "uh60a";
-#else
-  return std::filesystem::path("flightsim/data/uh60a");
-#endif
+/// Tables that share one cell search must share their grid.
+void require_same_grid(const std::filesystem::path& directory, const Table1D& a, const Table1D& b) {
+  if (!a.same_grid(b))
+    throw std::runtime_error((directory / "tables").string() + ": " + a.name() + " and " + b.name() +
+                             " must share their grid");
 }
 
-Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging rigging) {
-  const auto file = directory / "parameters.yaml";
-  if (!std::filesystem::exists(file))
-    throw std::runtime_error(file.string() + ": aircraft data file not found (expected parameters.yaml in '" +
-                             directory.string() + "')");
-  const Params p(file);
-  Uh60aData d;
-  d.directory = directory;
-  const double ft2 = u::ft * u::ft, ft3 = ft2 * u::ft;
-
-  auto& r = d.rotor;
+// --- main rotor: geometry, blade segments and twist, flap-lag, airfoil tables
+void read_main_rotor(const Params& p, const std::filesystem::path& directory, Rigging rigging, MainRotorData& r) {
+  const std::filesystem::path file = directory / "parameters.yaml";
   r.radius = p.scalar("main_rotor.radius", "ft");
   r.blade_count = static_cast<int>(p.scalar("main_rotor.number_of_blades"));
   r.omega = p.scalar("main_rotor.rotor_speed", "rad/s");
@@ -286,7 +276,11 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging riggin
   if (!r.cl_band.same_grid(r.cd_band))
     throw std::runtime_error((directory / "tables").string() + ": CLR0BT and CDR0BT must share their (alpha, Mach) grid");
 
-  auto& t = d.tail;
+}
+
+// --- tail rotor (Bailey)
+void read_tail_rotor(const Params& p, TailRotorData& t) {
+  const std::string& file_name = p.file();
   t.station = p.station("tail_rotor.location");
   t.station[2] = std::abs(t.station[2]);  // right of the pylon: SOURCES.md, estimate
   t.cant = p.scalar("tail_rotor.cant_angle", "deg");
@@ -301,19 +295,23 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging riggin
   {
     const YAML::Node dv = p.node("tail_rotor.profile_drag_coefficients")["value"];  // units [-, 1/rad, 1/rad^2]
     if (!dv.IsSequence() || dv.size() != 3)
-      throw std::runtime_error(file.string() + ": tail_rotor.profile_drag_coefficients needs 3 values [D0TR, D1TR, D2TR]");
+      throw std::runtime_error(file_name + ": tail_rotor.profile_drag_coefficients needs 3 values [D0TR, D1TR, D2TR]");
     t.d0 = dv[0].as<double>();
     t.d1 = dv[1].as<double>();
     t.d2 = dv[2].as<double>();
   }
   t.flap_inertia = p.scalar("tail_rotor.blade_flap_inertia", "slug*ft^2");
-  if (!(t.flap_inertia > 0)) throw std::runtime_error(file.string() + ": tail_rotor.blade_flap_inertia must be > 0");
+  if (!(t.flap_inertia > 0)) throw std::runtime_error(file_name + ": tail_rotor.blade_flap_inertia must be > 0");
   t.tan_delta3 = p.scalar("tail_rotor.tan_delta3", "-");
   t.coning_per_thrust = p.scalar("tail_rotor.coning_per_thrust", "deg/lb");
   t.blockage_hover = p.scalar("tail_rotor.blockage_hover", "-");
   t.blockage_speed = p.scalar("tail_rotor.blockage_speed", "kt");
 
-  auto& f = d.fuselage;
+}
+
+// --- fuselage tables
+void read_fuselage(const Params& p, const std::filesystem::path& directory, FuselageData& f) {
+  const double ft2 = u::ft * u::ft, ft3 = ft2 * u::ft;
   f.station = p.station("fuselage.aero_reference_point");
   f.drag_alpha = table1(directory, "FUSEDA", ft2);
   f.lift_alpha = table1(directory, "FUSELA", ft2);
@@ -325,28 +323,32 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging riggin
   f.roll_beta = table1(directory, "FUSERB", ft3);
   f.yaw_beta = table1(directory, "FUSENB", ft3);
   // fuselage_loads shares one cell search between the tables on one grid
-  auto same_grid = [&](const Table1D& a, const Table1D& b) {
-    if (!a.same_grid(b))
-      throw std::runtime_error((directory / "tables").string() + ": " + a.name() + " and " + b.name() +
-                               " must share their grid");
-  };
+  auto same_grid = [&](const Table1D& a, const Table1D& b) { require_same_grid(directory, a, b); };
   same_grid(f.drag_alpha, f.lift_alpha);
   same_grid(f.drag_alpha, f.pitch_alpha);
   same_grid(f.drag_beta, f.pitch_beta);
   for (const Table1D* t : {&f.side_beta, &f.roll_beta, &f.yaw_beta}) same_grid(f.lift_beta, *t);
 
-  d.horizontal_tail.area = p.scalar("horizontal_tail.area", "ft^2");
-  d.horizontal_tail.station = p.station("horizontal_tail.aero_centre");
-  d.horizontal_tail.cl = yaml_table(p, "horizontal_tail.alpha_grid", "horizontal_tail.CL", "CLTAIL[1]");
-  d.horizontal_tail.cd = yaml_table(p, "horizontal_tail.alpha_grid", "horizontal_tail.CD", "CDTAIL[1]");
-  d.vertical_tail.area = p.scalar("vertical_tail.area", "ft^2");
-  d.vertical_tail.station = p.station("vertical_tail.aero_centre");
-  d.vertical_tail.cl = yaml_table(p, "vertical_tail.alpha_grid", "vertical_tail.CL", "CLTAIL[2]");
-  d.vertical_tail.cd = yaml_table(p, "vertical_tail.alpha_grid", "vertical_tail.CD", "CDTAIL[2]");
-  same_grid(d.horizontal_tail.cl, d.horizontal_tail.cd);  // tail_surface_loads shares the cell search
-  same_grid(d.vertical_tail.cl, d.vertical_tail.cd);
+}
 
-  auto& in = d.interference;
+// --- horizontal and vertical tail
+void read_tail_surfaces(const Params& p, const std::filesystem::path& directory, SurfaceData& ht, SurfaceData& vt) {
+  auto same_grid = [&](const Table1D& a, const Table1D& b) { require_same_grid(directory, a, b); };
+  ht.area = p.scalar("horizontal_tail.area", "ft^2");
+  ht.station = p.station("horizontal_tail.aero_centre");
+  ht.cl = yaml_table(p, "horizontal_tail.alpha_grid", "horizontal_tail.CL", "CLTAIL[1]");
+  ht.cd = yaml_table(p, "horizontal_tail.alpha_grid", "horizontal_tail.CD", "CDTAIL[1]");
+  vt.area = p.scalar("vertical_tail.area", "ft^2");
+  vt.station = p.station("vertical_tail.aero_centre");
+  vt.cl = yaml_table(p, "vertical_tail.alpha_grid", "vertical_tail.CL", "CLTAIL[2]");
+  vt.cd = yaml_table(p, "vertical_tail.alpha_grid", "vertical_tail.CD", "CDTAIL[2]");
+  same_grid(ht.cl, ht.cd);  // tail_surface_loads shares the cell search
+  same_grid(vt.cl, vt.cd);
+
+}
+
+// --- rotor-wash interference
+void read_interference(const Params& p, const std::filesystem::path& directory, InterferenceData& in) {
   in.kx_fuselage = table2(directory, "FKXWFT");
   in.kz_fuselage = table2(directory, "FKZWFT");
   in.kx_tail = table2(directory, "FKXH1T");
@@ -356,14 +358,18 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging riggin
   in.downwash = yaml_table(p, "rotor_interference.downwash_alpha", "rotor_interference.downwash_angle", "eps");
   in.sidewash = yaml_table(p, "rotor_interference.sidewash_psi", "rotor_interference.sidewash_angle", "sigma");
 
-  auto& m = d.mixing;
+}
+
+// --- control mixing
+void read_mixing(const Params& p, Rigging rigging, ControlMixingData& m) {
+  const std::string& file_name = p.file();
   const auto p2i = p.matrix("control_mixing.perc2in");
   const auto lnk = p.matrix("control_mixing.LNKGAIN");
   const auto mix = p.matrix("control_mixing.MIXGAIN");
   const auto sw = p.matrix("control_mixing.SWASHGAIN");
   const auto bias = p.list("control_mixing.SWASHBIAS", "deg");
   if (p2i.size() != 4 || lnk.size() != 4 || mix.size() != 4 || sw.size() != 3 || bias.size() != 3)
-    throw std::runtime_error(file.string() + ": control_mixing matrices have the wrong shape (4x4, 4x4, 4x4, 3x3, 3)");
+    throw std::runtime_error(file_name + ": control_mixing matrices have the wrong shape (4x4, 4x4, 4x4, 3x3, 3)");
   for (int i = 0; i < 4; ++i) {
     m.percent_to_in[i] = p2i[i].at(i);
     m.link_gain[i] = lnk[i].at(i);
@@ -378,17 +384,41 @@ Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging riggin
   m.tr_gain = p.node("control_mixing.TRGAIN")["value"].as<double>();
   m.tr_bias = p.node("control_mixing.TRBIAS")["value"].as<double>();
 
-  auto& ms = d.mass;
+}
+
+// --- mass properties
+void read_mass(const Params& p, MassData& ms) {
   ms.gross_weight_lb = p.scalar("mass_properties.gross_weight", "lb") / u::lb;
   ms.cg_station = p.station("mass_properties.cg_location");
-  const double si = u::slug * u::ft * u::ft;
   ms.ixx = p.scalar("mass_properties.Ixx", "slug*ft^2");
   ms.iyy = p.scalar("mass_properties.Iyy", "slug*ft^2");
   ms.izz = p.scalar("mass_properties.Izz", "slug*ft^2");
   ms.ixz = p.scalar("mass_properties.Ixz", "slug*ft^2");
-  (void)si;
   if (!(ms.ixx > 0 && ms.iyy > 0 && ms.izz > 0) || ms.ixx * ms.izz <= ms.ixz * ms.ixz)
-    throw std::runtime_error(file.string() + ": mass_properties inertia tensor is not positive definite");
+    throw std::runtime_error(p.file() + ": mass_properties inertia tensor is not positive definite");
+}
+
+}  // namespace
+
+std::filesystem::path default_uh60a_directory() {
+  return resources::shared_data("flightsim/data/uh60a");
+}
+
+Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging rigging) {
+  const auto file = directory / "parameters.yaml";
+  if (!std::filesystem::exists(file))
+    throw std::runtime_error(file.string() + ": aircraft data file not found (expected parameters.yaml in '" +
+                             directory.string() + "')");
+  const Params p(file);
+  Uh60aData d;
+  d.directory = directory;
+  read_main_rotor(p, directory, rigging, d.rotor);
+  read_tail_rotor(p, d.tail);
+  read_fuselage(p, directory, d.fuselage);
+  read_tail_surfaces(p, directory, d.horizontal_tail, d.vertical_tail);
+  read_interference(p, directory, d.interference);
+  read_mixing(p, rigging, d.mixing);
+  read_mass(p, d.mass);
   return d;
 }
 

@@ -126,7 +126,7 @@ enum class Rigging {
 /// std::runtime_error naming the file, the key and what was expected.
 Uh60aData load_uh60a_data(const std::filesystem::path& directory, Rigging rigging = Rigging::rotorship);
 
-/// The data folder shipped with the sources (ROTORSHIP_SOURCE_DIR/flightsim/data/uh60a).
+/// The data folder shipped with the program (share/rotorship/flightsim/data/uh60a; coupling/resources).
 std::filesystem::path default_uh60a_directory();
 
 }  // namespace rotorship::flightsim

@@ -1,58 +1,52 @@
 # The two programs coupled for real: rotorship-cfd (2 ranks) and
 # rotorship-flightsim through one exchange directory.
-if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
-  add_test(NAME "coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way.sh $<TARGET_FILE:rotorship-cfd>
-                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  set_tests_properties("coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
-                       PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
-  # A positivity failure in the same run: failure checkpoint, cause, the peer told through exit.cfd.
-  add_test(NAME "coupled: a positivity failure of a two-way run stops both programs with the cell and a checkpoint"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_failure.sh $<TARGET_FILE:rotorship-cfd>
-                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  set_tests_properties("coupled: a positivity failure of a two-way run stops both programs with the cell and a checkpoint"
-                       PROPERTIES TIMEOUT 120 LABELS "process;coupled" PROCESSORS 2)
-endif()
+add_test(NAME "coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way.sh $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
+                     PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
+# A positivity failure in the same run: failure checkpoint, cause, the peer told through exit.cfd.
+add_test(NAME "coupled: a positivity failure of a two-way run stops both programs with the cell and a checkpoint"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_failure.sh $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: a positivity failure of a two-way run stops both programs with the cell and a checkpoint"
+                     PROPERTIES TIMEOUT 120 LABELS "process;coupled" PROCESSORS 2)
 
 # Who may write the exchange directory (coupling/PROTOCOL.md, "Who may write here").
-if(TARGET rotorship-session)
-  add_test(NAME "coupled: rotorship-session create makes the exchange directory 0700 under umask 000"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/session_umask.sh $<TARGET_FILE:rotorship-session>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  set_tests_properties("coupled: rotorship-session create makes the exchange directory 0700 under umask 000"
-                       PROPERTIES TIMEOUT 30 LABELS "process;coupled")
-endif()
-if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
-  set(open_exchange ${PROJECT_SOURCE_DIR}/tests/expect_refused.sh)
-  set(programs $<TARGET_FILE:rotorship-cfd> $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
-               ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  foreach(side cfd flightsim)
-    add_test(NAME "coupled: rotorship-${side} refuses a 0777 exchange directory, naming its mode, owner and the chmod"
-             COMMAND ${open_exchange}
-                     "exchange directory /[^ ]*/exchange has mode 0777 [(]drwxrwxrwx[)], owner [^ ]+ [(]uid [0-9]+[)], group [^:]*: every user may write it, and anyone who can write there can plant loads or velocities in the run; fix it with: chmod go-w /[^ ]*/exchange"
-                     ${CMAKE_CURRENT_SOURCE_DIR}/open_exchange.sh world ${side} ${programs})
-    add_test(NAME "coupled: rotorship-${side} refuses a group-writable exchange directory without coupling.shared_group"
-             COMMAND ${open_exchange}
-                     "exchange directory /[^ ]*/exchange has mode 0770 .* may write it, .*fix it with: chmod g-w /[^ ]*/exchange .*coupling.shared_group"
-                     ${CMAKE_CURRENT_SOURCE_DIR}/open_exchange.sh group ${side} ${programs})
-    set_tests_properties("coupled: rotorship-${side} refuses a 0777 exchange directory, naming its mode, owner and the chmod"
-                         "coupled: rotorship-${side} refuses a group-writable exchange directory without coupling.shared_group"
-                         PROPERTIES TIMEOUT 120 LABELS "process;coupled")
-  endforeach()
-  add_test(NAME "coupled: with coupling.shared_group, rotorship-cfd (root) and rotorship-flightsim (nobody) run the tiny two-way case through a 0770 group directory"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_shared_group.sh ${programs} ${PROJECT_SOURCE_DIR})
-  set_tests_properties("coupled: with coupling.shared_group, rotorship-cfd (root) and rotorship-flightsim (nobody) run the tiny two-way case through a 0770 group directory"
-                       PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2 SKIP_RETURN_CODE 77)
-  # Reproducible from nothing: two runs, each meshing afresh, write the same files.
-  add_test(NAME "coupled: the tiny two-way case run twice from nothing writes identical history.csv and probes.csv"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_twice.sh $<TARGET_FILE:rotorship-cfd>
-                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  set_tests_properties("coupled: the tiny two-way case run twice from nothing writes identical history.csv and probes.csv"
-                       PROPERTIES TIMEOUT 300 LABELS "process;coupled" PROCESSORS 2)
-endif()
+add_test(NAME "coupled: rotorship-session create makes the exchange directory 0700 under umask 000"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/session_umask.sh $<TARGET_FILE:rotorship-session>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: rotorship-session create makes the exchange directory 0700 under umask 000"
+                     PROPERTIES TIMEOUT 30 LABELS "process;coupled")
+set(open_exchange ${PROJECT_SOURCE_DIR}/tests/expect_refused.sh)
+set(programs $<TARGET_FILE:rotorship-cfd> $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+             ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+foreach(side cfd flightsim)
+  add_test(NAME "coupled: rotorship-${side} refuses a 0777 exchange directory, naming its mode, owner and the chmod"
+           COMMAND ${open_exchange}
+                   "exchange directory /[^ ]*/exchange has mode 0777 [(]drwxrwxrwx[)], owner [^ ]+ [(]uid [0-9]+[)], group [^:]*: every user may write it, and anyone who can write there can plant loads or velocities in the run; fix it with: chmod go-w /[^ ]*/exchange"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/open_exchange.sh world ${side} ${programs})
+  add_test(NAME "coupled: rotorship-${side} refuses a group-writable exchange directory without coupling.shared_group"
+           COMMAND ${open_exchange}
+                   "exchange directory /[^ ]*/exchange has mode 0770 .* may write it, .*fix it with: chmod g-w /[^ ]*/exchange .*coupling.shared_group"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/open_exchange.sh group ${side} ${programs})
+  set_tests_properties("coupled: rotorship-${side} refuses a 0777 exchange directory, naming its mode, owner and the chmod"
+                       "coupled: rotorship-${side} refuses a group-writable exchange directory without coupling.shared_group"
+                       PROPERTIES TIMEOUT 120 LABELS "process;coupled")
+endforeach()
+add_test(NAME "coupled: with coupling.shared_group, rotorship-cfd (root) and rotorship-flightsim (nobody) run the tiny two-way case through a 0770 group directory"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_shared_group.sh ${programs} ${PROJECT_SOURCE_DIR})
+set_tests_properties("coupled: with coupling.shared_group, rotorship-cfd (root) and rotorship-flightsim (nobody) run the tiny two-way case through a 0770 group directory"
+                     PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2 SKIP_RETURN_CODE 77)
+# Reproducible from nothing: two runs, each meshing afresh, write the same files.
+add_test(NAME "coupled: the tiny two-way case run twice from nothing writes identical history.csv and probes.csv"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_twice.sh $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: the tiny two-way case run twice from nothing writes identical history.csv and probes.csv"
+                     PROPERTIES TIMEOUT 300 LABELS "process;coupled" PROCESSORS 2)
 
 # The launch-script pair (tools/launch-cfd, tools/launch-flightsim) on the Slurm
 # path, dry: what each batch script runs.
@@ -65,18 +59,16 @@ set_tests_properties("coupled: the launch scripts' Slurm batch scripts (dry run)
 # The one command on a real Slurm: a single-node Slurm started as root in a
 # temporary directory (local_slurm.sh), the tiny case through
 # `tools/rotorship run --slurm --wait`; skipped (77) where the daemons cannot run.
-if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
-  add_test(NAME "coupled: tools/rotorship run --slurm under a real single-node Slurm, tiny case end to end"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_slurm.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  set_tests_properties("coupled: tools/rotorship run --slurm under a real single-node Slurm, tiny case end to end"
-                       PROPERTIES TIMEOUT 240 LABELS "process;coupled;slurm" PROCESSORS 2 SKIP_RETURN_CODE 77)
+add_test(NAME "coupled: tools/rotorship run --slurm under a real single-node Slurm, tiny case end to end"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_slurm.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: tools/rotorship run --slurm under a real single-node Slurm, tiny case end to end"
+                     PROPERTIES TIMEOUT 240 LABELS "process;coupled;slurm" PROCESSORS 2 SKIP_RETURN_CODE 77)
 
-  # coupling.startup_timeout reaches both programs and counts from each one's start.
-  add_test(NAME "coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_startup_timeout.sh $<TARGET_FILE:rotorship-cfd>
-                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
-  set_tests_properties("coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
-                       PROPERTIES TIMEOUT 120 LABELS "process;coupled")
-endif()
+# coupling.startup_timeout reaches both programs and counts from each one's start.
+add_test(NAME "coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_startup_timeout.sh $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
+                     PROPERTIES TIMEOUT 120 LABELS "process;coupled")

@@ -3,10 +3,8 @@ set(cfd_mesh_test_sources
   test_mesh_check.cpp
   test_mesh_generator.cpp
   test_sha256.cpp
+  test_mesh_cache.cpp
 )
-if(TARGET rotorship_case)
-  list(APPEND cfd_mesh_test_sources test_mesh_cache.cpp)
-endif()
 rotorship_add_catch_test(test_cfd_mesh
   SOURCES ${cfd_mesh_test_sources}
   LIBS rotorship_cfd_mesh Gmsh::Gmsh

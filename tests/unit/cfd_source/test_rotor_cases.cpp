@@ -7,10 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cfd/mesh/mesh_keys.hpp"
-#ifdef ROTORSHIP_HAVE_CFD_APP
 #include "cfd/app/cfd_keys.hpp"
-#endif
 #include "cfd/source/actuator_disk.hpp"
 #include "cfd/source/bemt.hpp"
 #include "cfd/source/rotor_sources.hpp"
@@ -23,18 +20,8 @@ using namespace rotorship::cfd::source;
 
 namespace {
 
-// rotorship-cfd's whole schema where it is built, else the parts these cases use.
-casefile::Schema rotor_case_schema() {
-#ifdef ROTORSHIP_HAVE_CFD_APP
-  return cfd::app::cfd_schema();
-#endif
-  casefile::Schema s;
-  casefile::declare_common_keys(s);
-  cfd::mesh::declare_cfd_mesh_keys(s);
-  declare_rotor_source_keys(s);
-  s.section_owned_elsewhere("flightsim", "read by rotorship-flightsim");
-  return s;
-}
+// rotorship-cfd's whole schema.
+casefile::Schema rotor_case_schema() { return cfd::app::cfd_schema(); }
 
 // The case's one actuator disk as BEMT input (its blade, speed and the case's
 // density), and its shaft axis.

@@ -2,9 +2,7 @@ rotorship_add_catch_test(test_flightsim_unit
   SOURCES test_tables_and_data.cpp test_model.cpp test_trim_and_pilot.cpp test_case_keys.cpp test_two_way_tail.cpp
   LIBS rotorship_flightsim_io
   LABELS unit flightsim)
-if(TARGET rotorship_airwake)
-  rotorship_add_catch_test(test_flightsim_airwake
-    SOURCES test_airwake_field.cpp
-    LIBS rotorship_flightsim_io rotorship_airwake
-    LABELS unit flightsim)
-endif()
+rotorship_add_catch_test(test_flightsim_airwake
+  SOURCES test_airwake_field.cpp
+  LIBS rotorship_flightsim_io rotorship_airwake
+  LABELS unit flightsim)

@@ -10,9 +10,7 @@ rotorship_add_catch_test(rotorship_unit_airwake
   LIBS rotorship_airwake
   LABELS unit)
 
-if(TARGET rotorship_protocol_case)
-  rotorship_add_catch_test(rotorship_unit_protocol_case
-    SOURCES test_case_options.cpp
-    LIBS rotorship_protocol_case
-    LABELS unit)
-endif()
+rotorship_add_catch_test(rotorship_unit_protocol_case
+  SOURCES test_case_options.cpp
+  LIBS rotorship_protocol_case
+  LABELS unit)

@@ -4,9 +4,7 @@ rotorship_add_catch_test(test_cfd_source_disk_integrals
   LABELS verification cfd_source)
 
 # Needs the solver library (cfd/flow) to drive the disk.
-if(TARGET rotorship_cfd_flow)
-  rotorship_add_catch_test(test_cfd_source_verification
-    SOURCES test_disk_wake.cpp
-    LIBS rotorship_cfd_source rotorship_cfd_flow
-    LABELS verification cfd_source)
-endif()
+rotorship_add_catch_test(test_cfd_source_verification
+  SOURCES test_disk_wake.cpp
+  LIBS rotorship_cfd_source rotorship_cfd_flow
+  LABELS verification cfd_source)
