@@ -52,28 +52,47 @@ struct Participant::Impl {
   std::chrono::nanoseconds liveness_interval{};
 };
 
+/// When the start-up must be done by, and how that limit reads in an error.
+struct Participant::Startup {
+  Clock::time_point deadline;
+  std::string limit;
+};
+
 Participant::Participant(Side side, std::filesystem::path exchange_dir, ParticipantOptions options)
     : m_side(side), m_dir(std::move(exchange_dir)), m_options(std::move(options)),
       m_access(ExchangeAccess::from_shared_group(m_options.shared_group)), m_last_step(k_no_step),
       m_impl(std::make_unique<Impl>()) {
   const std::string me = side_name(m_side);
-  const Side peer = peer_of(m_side);
-  const std::string peer_name = side_name(peer);
   if (!(m_options.peer_timeout > 0.0))
     throw ProtocolError(me + ": peer_timeout " + std::to_string(m_options.peer_timeout) + " s must be > 0");
   if (!(m_options.startup_timeout >= 0.0))
     throw ProtocolError(me + ": startup_timeout must be >= 0");
-  const double period = m_options.heartbeat_period > 0.0 ? m_options.heartbeat_period
-                                                         : std::min(1.0, m_options.peer_timeout / 5.0);
   m_impl->liveness_interval = seconds(std::min(0.1, m_options.peer_timeout / 10.0));
-  const auto startup_deadline =
-      m_options.startup_clock_start.value_or(Clock::now()) + seconds(m_options.startup_timeout);
-  const std::string startup_limit = std::to_string(m_options.startup_timeout) + " s (startup_timeout, counted from " +
-                                    (m_options.startup_clock_start ? "this program's start)" : "joining)");
+  const Startup startup{
+      m_options.startup_clock_start.value_or(Clock::now()) + seconds(m_options.startup_timeout),
+      std::to_string(m_options.startup_timeout) + " s (startup_timeout, counted from " +
+          (m_options.startup_clock_start ? "this program's start)" : "joining)")};
 
-  // 1. The session, written by the launcher (possibly just now, on another
-  // node), in a directory nobody else may write (checked as soon as it exists,
-  // before any file in it is read).
+  join_session(startup);
+  check_directory_is_this_run();
+  write_own_files();
+  try {
+    say_hello();
+    wait_for_peer_hello(startup);
+  } catch (const std::exception& e) {
+    try {
+      finish(ExitStatus::error, std::string("start-up failed: ") + e.what());
+    } catch (...) {
+    }
+    throw;
+  }
+}
+
+// 1. The session, written by the launcher (possibly just now, on another
+// node), in a directory nobody else may write (checked as soon as it exists,
+// before any file in it is read).
+void Participant::join_session(const Startup& startup) {
+  const std::string me = side_name(m_side);
   const std::filesystem::path session_path = m_dir / "session";
   bool directory_checked = false;
   for (Backoff wait(std::chrono::milliseconds(1), std::chrono::milliseconds(100));; wait.sleep()) {
@@ -85,13 +104,12 @@ Participant::Participant(Side side, std::filesystem::path exchange_dir, Particip
       }
     }
     if (directory_checked && read_file_if_exists(session_path, m_access)) break;
-    if (Clock::now() > startup_deadline)
-      throw ProtocolError(session_path.string() + ": missing after " + startup_limit +
+    if (Clock::now() > startup.deadline)
+      throw ProtocolError(session_path.string() + ": missing after " + startup.limit +
                           ": the launcher must create it (rotorship-session create --dir " + m_dir.string() +
                           " ...) before " + me + " starts");
   }
   m_session = read_session(m_dir, m_access);
-  const std::string& run = m_session.run;
   if (m_session.protocol_version != k_protocol_version)
     throw ProtocolError(session_path.string() + ": protocol version " + std::to_string(m_session.protocol_version) +
                         ", this " + me + " speaks version " + std::to_string(k_protocol_version));
@@ -105,8 +123,12 @@ Participant::Participant(Side side, std::filesystem::path exchange_dir, Particip
   if (m_options.restart_step != m_session.restart_step)
     throw ProtocolError(session_path.string() + ": restart step " + std::to_string(m_session.restart_step) + ", but " +
                         me + " restarts from step " + std::to_string(m_options.restart_step));
+}
 
-  // 2. Nothing of another run, and no other process of this side in this run.
+// 2. Nothing of another run, and no other process of this side in this run.
+void Participant::check_directory_is_this_run() const {
+  const std::string me = side_name(m_side);
+  const std::string& run = m_session.run;
   for (const std::string& name : protocol_files_in(m_dir)) {
     if (name == "session") continue;
     const std::string other = run_of_file(m_dir / name, name, m_access);
@@ -120,8 +142,13 @@ Participant::Participant(Side side, std::filesystem::path exchange_dir, Particip
                         std::to_string(other.pid) + " on " + other.host + ") already joined run " + run +
                         "; start a new run in a fresh directory");
   }
+}
 
-  // 3. This side's files: flag (0), alive, exit guard, then hello.
+// 3. This side's files: flag (0), alive, exit guard (the hello follows).
+void Participant::write_own_files() {
+  const std::string& run = m_session.run;
+  const double period = m_options.heartbeat_period > 0.0 ? m_options.heartbeat_period
+                                                         : std::min(1.0, m_options.peer_timeout / 5.0);
   m_next_step = m_session.restart_step;
   set_flag(m_side, Check::wait, m_session.restart_step - 1);
   AliveRecord alive;
@@ -130,63 +157,56 @@ Participant::Participant(Side side, std::filesystem::path exchange_dir, Particip
   alive.host = host_name();
   alive.pid = process_id();
   m_impl->heartbeat.emplace(m_dir, alive, &m_last_step, seconds(period), m_access);
-  ExitRecord head;
-  head.side = m_side;
-  head.run = run;
-  head.host = alive.host;
-  head.pid = alive.pid;
-  {
-    // The guard writes the status, step and reason lines itself.
-    TextRecord r("rotorship-exit");
-    r.set("side", me).set("run", run).set("host", head.host).set("pid", std::int64_t{head.pid});
-    std::string text = r.to_string();
-    m_guard_slot =
-        arm_exit_guard(m_dir.string(), file_name_exit(m_side), text, &m_last_step, m_options.handle_signals, m_access);
-  }
-  try {
-    HelloRecord hello;
-    hello.side = m_side;
-    hello.run = run;
-    hello.protocol_version = k_protocol_version;
-    hello.host = alive.host;
-    hello.pid = alive.pid;
-    hello.restart_step = m_session.restart_step;
-    hello.parent_run = m_session.parent_run;
-    write_file_atomic(m_dir, file_name_hello(m_side), format_hello(hello), m_access);
+  // The guard writes the status, step and reason lines itself.
+  TextRecord r("rotorship-exit");
+  r.set("side", side_name(m_side)).set("run", run).set("host", alive.host).set("pid", std::int64_t{alive.pid});
+  const std::string text = r.to_string();
+  m_guard_slot =
+      arm_exit_guard(m_dir.string(), file_name_exit(m_side), text, &m_last_step, m_options.handle_signals, m_access);
+}
 
-    // 4. The peer's hello.
-    const std::filesystem::path peer_hello = m_dir / file_name_hello(peer);
-    for (Backoff wait(std::chrono::milliseconds(1), std::chrono::milliseconds(50));; wait.sleep()) {
-      if (const auto text = read_file_if_exists(peer_hello, m_access)) {
-        m_peer_hello = parse_hello(*text, peer_hello.string());
-        break;
-      }
-      if (const auto exit = read_exit_record(m_dir, peer, run, m_access))
-        throw PeerError(peer_name, exit->step, exit->reason,
-                        "peer " + peer_name + " stopped (status " + std::string(to_string(exit->status)) +
-                            ") before saying hello: " + exit->reason);
-      if (Clock::now() > startup_deadline)
-        throw ProtocolError(peer_hello.string() + ": peer " + peer_name + " did not say hello within " +
-                            startup_limit);
+void Participant::say_hello() {
+  HelloRecord hello;
+  hello.side = m_side;
+  hello.run = m_session.run;
+  hello.protocol_version = k_protocol_version;
+  hello.host = host_name();
+  hello.pid = process_id();
+  hello.restart_step = m_session.restart_step;
+  hello.parent_run = m_session.parent_run;
+  write_file_atomic(m_dir, file_name_hello(m_side), format_hello(hello), m_access);
+}
+
+// 4. The peer's hello, checked against the session; then the peer is watched.
+void Participant::wait_for_peer_hello(const Startup& startup) {
+  const std::string me = side_name(m_side);
+  const Side peer = peer_of(m_side);
+  const std::string peer_name = side_name(peer);
+  const std::string& run = m_session.run;
+  const std::filesystem::path peer_hello = m_dir / file_name_hello(peer);
+  for (Backoff wait(std::chrono::milliseconds(1), std::chrono::milliseconds(50));; wait.sleep()) {
+    if (const auto text = read_file_if_exists(peer_hello, m_access)) {
+      m_peer_hello = parse_hello(*text, peer_hello.string());
+      break;
     }
-    const std::string where = peer_hello.string();
-    if (m_peer_hello.side != peer) throw ProtocolError(where + ": names side " + side_name(m_peer_hello.side));
-    if (m_peer_hello.run != run)
-      throw ProtocolError(where + ": belongs to run " + m_peer_hello.run + " but session is run " + run);
-    if (m_peer_hello.protocol_version != k_protocol_version)
-      throw ProtocolError(where + ": peer speaks protocol version " + std::to_string(m_peer_hello.protocol_version) +
-                          ", this " + me + " speaks " + std::to_string(k_protocol_version));
-    if (m_peer_hello.restart_step != m_session.restart_step)
-      throw ProtocolError(where + ": peer restarts from step " + std::to_string(m_peer_hello.restart_step) +
-                          ", session says " + std::to_string(m_session.restart_step));
-    m_impl->watch.emplace(m_dir, m_peer_hello, run, seconds(m_options.peer_timeout), m_access);
-  } catch (const std::exception& e) {
-    try {
-      finish(ExitStatus::error, std::string("start-up failed: ") + e.what());
-    } catch (...) {
-    }
-    throw;
+    if (const auto exit = read_exit_record(m_dir, peer, run, m_access))
+      throw PeerError(peer_name, exit->step, exit->reason,
+                      "peer " + peer_name + " stopped (status " + std::string(to_string(exit->status)) +
+                          ") before saying hello: " + exit->reason);
+    if (Clock::now() > startup.deadline)
+      throw ProtocolError(peer_hello.string() + ": peer " + peer_name + " did not say hello within " + startup.limit);
   }
+  const std::string where = peer_hello.string();
+  if (m_peer_hello.side != peer) throw ProtocolError(where + ": names side " + side_name(m_peer_hello.side));
+  if (m_peer_hello.run != run)
+    throw ProtocolError(where + ": belongs to run " + m_peer_hello.run + " but session is run " + run);
+  if (m_peer_hello.protocol_version != k_protocol_version)
+    throw ProtocolError(where + ": peer speaks protocol version " + std::to_string(m_peer_hello.protocol_version) +
+                        ", this " + me + " speaks " + std::to_string(k_protocol_version));
+  if (m_peer_hello.restart_step != m_session.restart_step)
+    throw ProtocolError(where + ": peer restarts from step " + std::to_string(m_peer_hello.restart_step) +
+                        ", session says " + std::to_string(m_session.restart_step));
+  m_impl->watch.emplace(m_dir, m_peer_hello, run, seconds(m_options.peer_timeout), m_access);
 }
 
 Participant::~Participant() {

@@ -131,6 +131,14 @@ class Participant {
   struct Impl;
   enum class Phase { start, loads_pending, velocities_pending, finished };
 
+  struct Startup;  // the start-up deadline (participant.cpp)
+  // The constructor's steps, in order:
+  void join_session(const Startup& startup);
+  void check_directory_is_this_run() const;
+  void write_own_files();
+  void say_hello();
+  void wait_for_peer_hello(const Startup& startup);
+
   void require(Side side, const char* call) const;
   std::string wait_for_peer_data(Side flag_owner, Check check, std::int64_t step, const std::string& what);
   void wait_until_taken(const std::string& what);
