@@ -21,7 +21,7 @@ has() { grep -qF -- "$2" <<<"$1" || fail "$3 lacks '$2'"; }
 case_abs=$(realpath "$case")
 
 # ---- the one command
-run=$(ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --ranks 4 --nodes 2 \
+run=$(ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --ranks 4 --nodes 2 \
       --out "$work/run" 2>/dev/null)
 printf '%s\n' "$run"
 [ -f "$work/run/rotorship.sbatch" ] || fail "rotorship --slurm: no batch script in the output folder"
@@ -43,17 +43,17 @@ done
 has "$run" 'wait $cfd_pid' "the script (waiting for the CFD)"
 has "$run" 'wait $fs_pid' "the script (waiting for the flight simulation)"
 has "$run" 'echo "cfd=$rc_cfd flightsim=$rc_fs" > exit-status' "the script"
-run=$(ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --ranks 2 --mpi-launch mpirun \
+run=$(ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --ranks 2 --mpi-launch mpirun \
       --out "$work/run2" 2>/dev/null)
 has "$(grep 'rotorship-cfd ' <<<"$run")" "mpirun -np 2 " "the CFD line with --mpi-launch mpirun"
 grep -q '#SBATCH --nodes' <<<"$run" && fail "rotorship --slurm: --nodes without being asked"
-rc=0; bad=$(ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --mpi-launch "aprun" \
+rc=0; bad=$(ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --mpi-launch "aprun" \
             --out "$work/run3" 2>&1) || rc=$?
 [ "$rc" != 0 ] && grep -q "mpi-launch 'aprun'" <<<"$bad" || fail "rotorship --slurm took --mpi-launch aprun: $bad"
-rc=0; bad=$(ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --ranks 2 --nodes 5 \
+rc=0; bad=$(ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --ranks 2 --nodes 5 \
             --out "$work/run5" 2>&1) || rc=$?
 [ "$rc" != 0 ] && grep -q "nodes <= ranks + 1" <<<"$bad" || fail "rotorship --slurm took 5 nodes for 3 tasks: $bad"
-rc=0; bad=$(ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --mode none \
+rc=0; bad=$(ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build "$top/tools/rotorship" run "$case" --slurm --mode none \
             --out "$work/run4" 2>&1) || rc=$?
 [ "$rc" != 0 ] && grep -q "submits two-way runs" <<<"$bad" || fail "rotorship --slurm took mode none: $bad"
 

@@ -21,7 +21,7 @@ if [ "$rc" = 77 ]; then echo "SKIP: no local Slurm here (reason above)"; exit 77
 out=$work/run
 start=$(date +%s)
 rc=0
-ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build "$top/tools/rotorship" run "$case_file" --slurm --ranks 2 --out "$out" \
+ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build "$top/tools/rotorship" run "$case_file" --slurm --ranks 2 --out "$out" \
   --wait >"$work/submit.out" 2>"$work/submit.err" || rc=$?
 echo "--- tools/rotorship run --slurm (exit $rc, $(( $(date +%s) - start )) s from the command's start to sbatch --wait's return):"
 cat "$work/submit.err" "$work/submit.out"

@@ -13,7 +13,7 @@ set -euo pipefail
 top=$1 build=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-export ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build
+export ROTORSHIP_NO_BUILD=1 ROTORSHIP_BUILD_DIR=$build
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 case=$top/cases/hangar-coupled/tiny.yaml
 study() { "$top/tools/rotorship" study "$@"; }
