@@ -9,7 +9,7 @@
 #   exchange directory, output, (CFD) ranks, MPI launch and mesh cache given;
 #   --create-session puts the session's creation in; the output folder exists
 #   before submission and holds the script, the exchange directory does not.
-# - --help prints the usage; an unknown option or MPI launch is refused.
+# - --help prints the usage and exits 0; an unknown option or MPI launch is refused.
 # usage: run_launch_scripts.sh SOURCE_DIR BUILD_DIR CASE
 set -euo pipefail
 top=$1 build=$2 case=$3
@@ -91,7 +91,7 @@ has "$(grep 'rotorship-session create' <<<"$fs")" "--dir $work/ex --step 0.01 --
 
 for s in launch-cfd launch-flightsim; do
   rc=0; help=$("$top/tools/$s" --help 2>&1) || rc=$?
-  [ "$rc" = 2 ] && grep -q "tools/$s CASE.yaml" <<<"$help" || fail "$s --help: status $rc, text: $help"
+  [ "$rc" = 0 ] && grep -q "tools/$s CASE.yaml" <<<"$help" || fail "$s --help: status $rc, text: $help"
   rc=0; bad=$("$top/tools/$s" "$case" --exchange "$work/ex" --frobnicate 2>&1) || rc=$?
   [ "$rc" = 2 ] && grep -q "unknown option '--frobnicate'" <<<"$bad" || fail "$s refused nothing: status $rc"
 done
