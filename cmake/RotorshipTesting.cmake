@@ -23,10 +23,10 @@ set(ROTORSHIP_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
 
 # rotorship_add_mpi_test(NAME EXE RANKS [ARGS ...]): run EXE under mpirun -n RANKS.
 function(rotorship_add_mpi_test name exe ranks)
-  add_test(NAME ${name}
+  add_test(NAME "${name}"
            COMMAND ${ROTORSHIP_MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
                    $<TARGET_FILE:${exe}> ${ARGN})
-  set_tests_properties(${name} PROPERTIES
+  set_tests_properties("${name}" PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     LABELS mpi PROCESSORS ${ranks})
 endfunction()

@@ -1,11 +1,11 @@
 add_executable(test_cfd_partitioned test_partitioned_equals_serial.cpp)
 target_link_libraries(test_cfd_partitioned PRIVATE rotorship_cfd_flow)
 foreach(n 1 2 3)
-  rotorship_add_mpi_test(cfd_partitioned_equals_serial_${n} test_cfd_partitioned ${n})
+  rotorship_add_mpi_test("cfd: the partitioned solver equals the serial one, ${n} rank(s)" test_cfd_partitioned ${n})
 endforeach()
 
 add_executable(test_cfd_sampling_restart test_sampling_and_restart.cpp)
 target_link_libraries(test_cfd_sampling_restart PRIVATE rotorship_cfd_io)
 foreach(n 1 2 3)
-  rotorship_add_mpi_test(cfd_sampling_and_restart_${n} test_cfd_sampling_restart ${n})
+  rotorship_add_mpi_test("cfd: sampling and restart, ${n} rank(s)" test_cfd_sampling_restart ${n})
 endforeach()
