@@ -86,9 +86,9 @@ flow::FvMesh load_mesh(const casefile::CaseFile& cf, const app::CaseSetup& setup
   if (comm.is_root()) {
     try {
       mesh::MeshSource src;
-      global = mesh::load_case_mesh(cf, o.cache_dir, &src, o.mesh_threads);
       std::vector<std::string> mapped;
       for (const auto& b : setup.boundaries) mapped.push_back(b.group);
+      global = mesh::load_case_mesh(cf, o.cache_dir, &src, o.mesh_threads, &mapped);
       mesh::check_mesh(global, mapped).throw_if_failed(src.file.string());
       std::printf("mesh: %zu cells, %zu nodes from %s%s\n", global.tets.size(), global.nodes.size(),
                   src.file.string().c_str(), src.generated ? " (generated)" : (src.cache_hit ? " (cache)" : ""));

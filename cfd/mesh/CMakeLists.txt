@@ -4,6 +4,7 @@
 add_library(rotorship_cfd_mesh
   box_mesh.cpp
   gmsh_reader.cpp
+  geometry_file.cpp
   gmsh_writer.cpp
   mesh_check.cpp
   mesh_stats.cpp

@@ -118,6 +118,17 @@ std::string mesh_cache_key(const MeshGenSpec& s) {
     h.text(b.group);
     for (double v : {b.x_min, b.x_max, b.y_min, b.y_max, b.height}) h.number(v);
   }
+  if (s.geometry) {
+    // Its content, not its path: the same file moved keeps its mesh, an
+    // edited one (or an edited file it merges) is meshed again.
+    const auto& g = *s.geometry;
+    h.text("geometry");
+    h.text(g.content_hash.empty() ? geometry_content_hash(g.file) : g.content_hash);
+    h.text(g.group);
+    h.integer(static_cast<int>(g.frame));
+    h.number(g.scale);
+    for (double v : g.offset) h.number(v);
+  }
   h.integer(static_cast<std::int64_t>(s.refinements.size()));
   for (const auto& r : s.refinements) {
     for (double v : r.center) h.number(v);
@@ -230,7 +241,7 @@ TetMesh cached_mesh(const MeshGenSpec& spec, const std::filesystem::path& cache_
 }
 
 TetMesh load_case_mesh(const casefile::CaseFile& c, const std::filesystem::path& cache_dir, MeshSource* source,
-                       int threads) {
+                       int threads, const std::vector<std::string>* mapped_groups) {
   if (case_reads_mesh_file(c)) {
     // A mesh file and generation settings together: one of them would be ignored.
     std::vector<std::string> conflicting;
@@ -268,6 +279,7 @@ TetMesh load_case_mesh(const casefile::CaseFile& c, const std::filesystem::path&
   }
   MeshGenSpec spec = mesh_spec_from_case(c);
   spec.threads = threads;
+  if (mapped_groups) check_case_geometry(c, spec, *mapped_groups);
   return cached_mesh(spec, cache_dir, source);
 }
 

@@ -3,7 +3,8 @@
 //
 // A generated mesh is stored as cache_dir/<key>.msh (MSH 4.1 binary), where
 // <key> is the FNV-1a 64 hash of the generation inputs (every field of
-// MeshGenSpec but the thread count, doubles bit-exact) and
+// MeshGenSpec but the thread count, doubles bit-exact; of a geometry file its
+// content hash, not its path) and
 // mesh_cache_key_version. Beside it, cache_dir/<key>.record says what made it
 // and what it holds: the generator_fingerprint (rotorship's mesh format,
 // Gmsh's version, the algorithm and options) and the SHA-256 of the .msh. Both
@@ -18,6 +19,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "coupling/case/case_file.hpp"
 #include "mesh_generator.hpp"
@@ -64,7 +66,10 @@ TetMesh cached_mesh(const MeshGenSpec& spec, const std::filesystem::path& cache_
 /// cached_mesh(mesh_spec_from_case(c) with `threads`, cache_dir). A mesh file
 /// together with cell_size, target_cells or refinement is a casefile::CaseError.
 /// Call it on one rank: generation and the cache are not for concurrent use.
+/// With `mapped_groups` (the cfd.boundaries groups), a case with a geometry
+/// file is first checked against them (check_case_geometry).
 TetMesh load_case_mesh(const casefile::CaseFile& c, const std::filesystem::path& cache_dir,
-                       MeshSource* source = nullptr, int threads = 1);
+                       MeshSource* source = nullptr, int threads = 1,
+                       const std::vector<std::string>* mapped_groups = nullptr);
 
 }  // namespace rotorship::cfd::mesh

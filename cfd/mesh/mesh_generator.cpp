@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -73,6 +74,57 @@ std::vector<double> axis_points(std::vector<double> breaks, double lo, double hi
                            (last.empty() ? "" : " (Gmsh: " + last + ")"));
 }
 
+/// Names each surface of the cut that came from the geometry by the group of
+/// the geometry surface it lies on: the centroid of its largest triangle,
+/// matched to the nearest triangle of the geometry meshed alone (within a
+/// quarter of the local cell size: curved faces' triangles sit off the
+/// surface by their sagitta).
+void name_geometry_surfaces(const GeometrySpec& g, const GeometryInfo& info,
+                            const std::vector<GeometrySurface>& reference, const std::vector<int>& tags,
+                            const std::function<double(double, double, double)>& size,
+                            std::map<std::string, std::vector<int>>& groups) {
+  for (int tag : tags) {
+    std::vector<std::size_t> elem_tags, elem_nodes;
+    gmsh::model::mesh::getElementsByType(2, elem_tags, elem_nodes, tag);
+    if (elem_tags.empty()) throw std::runtime_error("surface " + std::to_string(tag) + " of the cut has no triangles");
+    double best_area = -1.0;
+    Point centroid{0, 0, 0};
+    for (std::size_t f = 0; f < elem_tags.size(); ++f) {
+      std::array<Point, 3> t;
+      for (int k = 0; k < 3; ++k) {
+        std::vector<double> coord, param;
+        gmsh::model::mesh::getNode(elem_nodes[3 * f + k], coord, param);
+        t[k] = {coord[0], coord[1], coord[2]};
+      }
+      const Point u{t[1][0] - t[0][0], t[1][1] - t[0][1], t[1][2] - t[0][2]};
+      const Point v{t[2][0] - t[0][0], t[2][1] - t[0][1], t[2][2] - t[0][2]};
+      const Point n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      const double area = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      if (area > best_area) {
+        best_area = area;
+        for (int k = 0; k < 3; ++k) centroid[k] = (t[0][k] + t[1][k] + t[2][k]) / 3.0;
+      }
+    }
+    int source_tag = 0;
+    const auto [name, distance] = nearest_geometry_group(reference, centroid, &source_tag);
+    const double tol = 0.25 * size(centroid[0], centroid[1], centroid[2]);
+    if (!(distance <= tol))
+      throw GeometryError("geometry " + g.file.string() + ": surface " + std::to_string(tag) +
+                          " of the cut (a point on it: " + std::to_string(centroid[0]) + ", " +
+                          std::to_string(centroid[1]) + ", " + std::to_string(centroid[2]) +
+                          " m) lies on no domain side, no box and no surface of the geometry (nearest " +
+                          std::to_string(distance) + " m away)");
+    if (name.empty()) {
+      std::string all;
+      for (const auto& n : info.groups) all += (all.empty() ? "" : ", ") + n;
+      throw GeometryError("geometry " + g.file.string() + ": its surface " + std::to_string(source_tag) +
+                          " bounds the fluid but is in no Physical Surface group (the file's groups: " +
+                          (all.empty() ? "(none)" : all) + "): put it in one, so that a boundary condition can name it");
+    }
+    groups[name].push_back(tag);
+  }
+}
+
 struct Pass {
   TetMesh mesh;
   double seconds_3d = 0.0;
@@ -89,8 +141,27 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
   try {
     namespace occ = gmsh::model::occ;
     gmsh::model::add("rotorship");
-    const int domain = occ::addBox(s.x_min, s.y_min, -s.height, s.x_max - s.x_min, s.y_max - s.y_min, s.height);
+    double finest = s.cell_size;
+    for (const auto& r : s.refinements) finest = std::min(finest, r.cell_size);
+    auto size = [&s, scale](double x, double y, double z) { return scale * target_size(s, {x, y, z}); };
+    // The geometry first, so that a .geo's own entity numbers are free; then
+    // the domain and boxes with the next free numbers. The geometry is also
+    // meshed alone (its surfaces), to name the cut's surfaces by it.
     gmsh::vectorpair tools;
+    std::vector<GeometrySurface> geometry_surfaces;
+    GeometryInfo geometry_info;
+    if (s.geometry) {
+      gmsh::option::setString("Geometry.OCCTargetUnit", "M");
+      gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * scale * finest);
+      gmsh::option::setNumber("Mesh.MeshSizeMax", scale * s.cell_size);
+      geometry_surfaces = mesh_geometry_surfaces(*s.geometry, size, "rotorship");
+      tools = load_geometry(*s.geometry, &geometry_info);
+      check_geometry_in_domain(*s.geometry, geometry_info, s.x_min, s.x_max, s.y_min, s.y_max, s.height);
+      // A .geo may set mesh options of its own: ours again.
+      for (const auto& [name, value] : gmsh_thread_options(s)) gmsh::option::setNumber(name, value);
+      for (const auto& [name, value] : gmsh_options(s)) gmsh::option::setNumber(name, value);
+    }
+    const int domain = occ::addBox(s.x_min, s.y_min, -s.height, s.x_max - s.x_min, s.y_max - s.y_min, s.height);
     for (const auto& b : s.boxes)
       tools.push_back({3, occ::addBox(b.x_min, b.y_min, -b.height, b.x_max - b.x_min, b.y_max - b.y_min, b.height)});
     if (!tools.empty()) {
@@ -107,6 +178,7 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
     const double tol = 1e-6 * std::max({s.x_max - s.x_min, s.y_max - s.y_min, s.height});
     auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
     std::map<std::string, std::vector<int>> groups;
+    std::vector<int> from_geometry;  // named after the 2-D mesh, by geometry_surfaces
     gmsh::vectorpair surfaces;
     gmsh::model::getEntities(surfaces, 2);
     for (const auto& [dim, tag] : surfaces) {
@@ -126,6 +198,10 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
             name = b.group;
             break;
           }
+      if (name.empty() && s.geometry) {
+        from_geometry.push_back(tag);
+        continue;
+      }
       if (name.empty())
         throw std::runtime_error("surface " + std::to_string(tag) + " (bounding box x " + std::to_string(x0) + ".." +
                                  std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1) +
@@ -136,30 +212,37 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
     std::vector<std::string> order{"ground"};
     for (const auto& b : s.boxes)
       if (std::find(order.begin(), order.end(), b.group) == order.end()) order.push_back(b.group);
+    for (const auto& g : geometry_info.groups)
+      if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
     for (const char* n : {"south", "north", "west", "east", "top"}) order.push_back(n);
     std::vector<std::pair<std::string, int>> physical;
-    for (const auto& name : order) {
-      const auto it = groups.find(name);
-      if (it == groups.end()) continue;
-      const int p = gmsh::model::addPhysicalGroup(2, it->second);
-      gmsh::model::setPhysicalName(2, p, name);
-      physical.emplace_back(name, p);
-    }
-    gmsh::vectorpair volumes;
-    gmsh::model::getEntities(volumes, 3);
-    std::vector<int> vtags;
-    for (const auto& v : volumes) vtags.push_back(v.second);
-    gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, vtags), "fluid");
+    auto add_physical_groups = [&] {
+      for (const auto& name : order) {
+        const auto it = groups.find(name);
+        if (it == groups.end()) continue;
+        const int p = gmsh::model::addPhysicalGroup(2, it->second);
+        gmsh::model::setPhysicalName(2, p, name);
+        physical.emplace_back(name, p);
+      }
+      gmsh::vectorpair volumes;
+      gmsh::model::getEntities(volumes, 3);
+      std::vector<int> vtags;
+      for (const auto& v : volumes) vtags.push_back(v.second);
+      gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, vtags), "fluid");
+    };
+    if (!s.geometry) add_physical_groups();
 
     // Sizes only from target_size (scaled).
     stage = "meshing";
-    double finest = s.cell_size;
-    for (const auto& r : s.refinements) finest = std::min(finest, r.cell_size);
     gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * scale * finest);
     gmsh::option::setNumber("Mesh.MeshSizeMax", scale * s.cell_size);
-    gmsh::model::mesh::setSizeCallback(
-        [&s, scale](int, int, double x, double y, double z) { return scale * target_size(s, {x, y, z}); });
+    gmsh::model::mesh::setSizeCallback([size](int, int, double x, double y, double z) { return size(x, y, z); });
     gmsh::model::mesh::generate(2);
+    if (s.geometry) {
+      stage = "naming the geometry's surfaces";
+      name_geometry_surfaces(*s.geometry, geometry_info, geometry_surfaces, from_geometry, size, groups);
+      add_physical_groups();
+    }
     const auto t0 = std::chrono::steady_clock::now();
     gmsh::model::mesh::generate(3);
     pass.seconds_3d = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -202,6 +285,8 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
         }
       }
     }
+  } catch (const GeometryError&) {
+    throw;  // names the file; it is not Gmsh's failure
   } catch (const std::exception& e) {
     gmsh_failed(stage, e.what());
   } catch (const std::string& e) {
@@ -290,6 +375,10 @@ void validate(const MeshGenSpec& s) {
     if (!(b.x_min > s.x_min && b.x_max < s.x_max && b.y_min > s.y_min && b.y_max < s.y_max && b.height < s.height))
       bad(id + ": must lie strictly inside the domain (off its sides and below its top)");
   }
+  if (s.geometry) {
+    if (s.geometry->file.empty()) bad("geometry: the file name is empty");
+    if (!(s.geometry->scale > 0.0)) bad("geometry: scale must be > 0");
+  }
   for (std::size_t i = 0; i < s.refinements.size(); ++i) {
     const auto& r = s.refinements[i];
     const std::string id = "refinement " + std::to_string(i);
@@ -365,6 +454,8 @@ TetMesh generate_mesh(const MeshGenSpec& spec, MeshGenReport* report) {
       for (const auto& g : groups)
         if (std::find(p.mesh.group_names.begin(), p.mesh.group_names.end(), g) != p.mesh.group_names.end())
           present.push_back(g);
+      for (const auto& g : p.mesh.group_names)  // a geometry file's groups
+        if (std::find(present.begin(), present.end(), g) == present.end()) present.push_back(g);
       const MeshCheck check = check_mesh(p.mesh, present);
       if (check.ok()) return p;
       r.rejected_passes += 1;

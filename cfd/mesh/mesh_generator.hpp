@@ -1,13 +1,15 @@
 #pragma once
 // Generation of a case's tetrahedral mesh with the Gmsh C++ API (Gmsh 4.8):
 // a box domain over the ground plane, boxes standing on the ground cut out of
-// it (OpenCASCADE boolean difference), and a mesh size that is the far-field
+// it (OpenCASCADE boolean difference), a solid from a geometry file (a ship)
+// cut out too, and a mesh size that is the far-field
 // size everywhere except in refinement boxes, where it is the box's size,
 // blended linearly to the far-field size over a layer outside each box.
 //
 // Earth frame: x North, y East, z DOWN. The ground is z = 0, the air is z < 0
 // and the top of the domain is z = -height. Physical groups (boundary faces):
-//   "ground" (z = 0), each box's group (e.g. "hangar"), the domain sides
+//   "ground" (z = 0), each box's group (e.g. "hangar"), each group of the
+//   geometry file (e.g. "hull", "island"), the domain sides
 //   "south" (x min), "north" (x max), "west" (y min), "east" (y max), and "top"
 //   (z = -height).
 //
@@ -16,10 +18,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "geometry_file.hpp"
 #include "tet_mesh.hpp"
 
 namespace rotorship::cfd::mesh {
@@ -51,6 +55,9 @@ struct MeshGenSpec {
   /// blend layer of a box is (cell_size - box.cell_size) / size_gradient thick.
   double size_gradient = 0.2;
   std::vector<GroundBox> boxes;
+  /// A solid from a file (geometry_file.hpp), cut out like the boxes; its
+  /// surfaces take the file's physical group names.
+  std::optional<GeometrySpec> geometry;
   std::vector<RefinementBox> refinements;
   /// If > 0, all sizes are scaled by one factor so that the mesh has about
   /// this many cells (within 25 %: see generate_mesh).
@@ -103,7 +110,9 @@ double target_size(const MeshGenSpec& spec, const Point& p);
 
 /// Estimated cell count of the unscaled spec: N = integral over the fluid of
 /// dV / (k h^3), k = tet_volume_factor(spec.algorithm) (midpoint rule on a
-/// tensor lattice whose planes include every box and blend-layer face).
+/// tensor lattice whose planes include every box and blend-layer face). A
+/// geometry file's solid is counted as fluid: the estimate is high by its
+/// share, which the second pass of target_cells corrects.
 double estimate_cells(const MeshGenSpec& spec);
 
 /// Mean cell volume of Gmsh 4.8's tets per h^3 for a target edge h, measured

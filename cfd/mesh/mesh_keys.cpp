@@ -1,5 +1,6 @@
 #include "mesh_keys.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rotorship::cfd::mesh {
@@ -29,6 +30,24 @@ void declare_cfd_mesh_keys(casefile::Schema& s) {
   s.quantity_list("cfd.domain.y", Dimension::length, "[min, max] of the domain along y (East)");
   s.quantity("cfd.domain.height", Dimension::length, "height of the domain above the ground (top at z = -height)")
       .positive();
+
+  s.section("cfd.geometry", "a solid read from a file (a ship as CAD), cut out of the domain like cfd.boxes");
+  s.text("cfd.geometry.file",
+         "the solid: a Gmsh .geo (OpenCASCADE; its Physical Surface groups name the surfaces), a STEP or a BREP, "
+         "relative to the case file")
+      .required();
+  s.text("cfd.geometry.group", "STEP/BREP: the boundary group of all its surfaces (a .geo names its own)")
+      .defaults("");
+  s.choice("cfd.geometry.frame", {"earth", "east-north-up"},
+           "the file's axes: earth (x North, y East, z down, as the case) or east-north-up (X East, Y North, Z up, "
+           "as CAD usually is: x = Y, y = X, z = -Z)")
+      .defaults("earth");
+  s.quantity("cfd.geometry.scale", Dimension::dimensionless,
+             "file units to metres, applied after the frame (a STEP is read in metres whatever unit it declares)")
+      .defaults("1")
+      .positive();
+  s.vector3("cfd.geometry.offset", Dimension::length,
+            "where the file's origin lies, Earth frame (default: at the case's origin)");
 
   s.section_list("cfd.boxes", "boxes standing on the ground (a hangar, a hull), cut out of the domain");
   s.text("cfd.boxes[].group", "boundary group name of the box's faces (e.g. hangar)").required();
@@ -100,6 +119,29 @@ MeshGenSpec mesh_spec_from_case(const casefile::CaseFile& c) {
       problems.push_back(problem_at(r, "cell_size", "", "is larger than cfd.mesh.cell_size: a refinement must be finer"));
     s.refinements.push_back(b);
   }
+  if (c.has("cfd.geometry.file")) {
+    GeometrySpec g;
+    g.file = c.text("cfd.geometry.file");
+    if (g.file.is_relative()) g.file = c.path().parent_path() / g.file;
+    g.group = c.text("cfd.geometry.group");
+    g.frame = c.text("cfd.geometry.frame") == "east-north-up" ? GeometryFrame::east_north_up : GeometryFrame::earth;
+    g.scale = c.quantity("cfd.geometry.scale");
+    if (c.has("cfd.geometry.offset")) g.offset = c.vector3("cfd.geometry.offset");
+    try {
+      const GeometryKind kind = geometry_kind(g.file);
+      g.content_hash = geometry_content_hash(g.file);
+      if (kind == GeometryKind::occ_shape && g.group.empty())
+        problems.push_back(problem_at(root, "cfd.geometry.group", "",
+                                      "required for a STEP or BREP file, which names no surfaces: the boundary group "
+                                      "of all its surfaces (or a .geo that merges it and names them)"));
+      for (const auto& side : domain_side_names())
+        if (g.group == side)
+          problems.push_back(problem_at(root, "cfd.geometry.group", g.group, "is the name of a side of the domain"));
+    } catch (const GeometryError& e) {
+      problems.push_back(problem_at(root, "cfd.geometry.file", g.file.string(), e.what()));
+    }
+    s.geometry = g;
+  }
   const auto boxes = c.items("cfd.boxes");
   for (const auto& item : boxes) {
     GroundBox b;
@@ -127,6 +169,50 @@ MeshGenSpec mesh_spec_from_case(const casefile::CaseFile& c) {
   }
   if (!problems.empty()) throw casefile::CaseError(std::move(problems));
   return s;
+}
+
+}  // namespace rotorship::cfd::mesh
+
+namespace rotorship::cfd::mesh {
+
+void check_case_geometry(const casefile::CaseFile& c, const MeshGenSpec& spec, const std::vector<std::string>& mapped) {
+  if (!spec.geometry) return;
+  const GeometryInfo info = inspect_geometry(*spec.geometry);
+  check_geometry_in_domain(*spec.geometry, info, spec.x_min, spec.x_max, spec.y_min, spec.y_max, spec.height);
+  std::vector<std::string> known = domain_side_names();
+  for (const auto& b : spec.boxes) known.push_back(b.group);
+  // The boundary items, for their lines (a schema without cfd.boundaries has none).
+  std::vector<casefile::CaseFile::Item> items;
+  try {
+    items = c.items("cfd.boundaries");
+  } catch (const std::exception&) {
+  }
+  std::vector<casefile::CaseProblem> problems;
+  for (std::size_t i = 0; i < mapped.size(); ++i) {
+    const std::string& g = mapped[i];
+    if (std::find(known.begin(), known.end(), g) != known.end() ||
+        std::find(info.groups.begin(), info.groups.end(), g) != info.groups.end())
+      continue;
+    std::string groups;
+    for (const auto& n : info.groups) groups += (groups.empty() ? "" : ", ") + n;
+    std::string boxes;
+    for (const auto& b : spec.boxes) boxes += ", " + b.group;
+    const std::string message = "no mesh group is called '" + g + "': the geometry " + spec.geometry->file.string() +
+                                " has the groups " + (groups.empty() ? "(none)" : groups) +
+                                ", the domain's sides are ground, south, north, west, east, top" +
+                                (boxes.empty() ? "" : ", the boxes'" + boxes);
+    casefile::CaseProblem p;
+    if (i < items.size() && items[i].text("group") == g) {
+      p = problem_at(items[i], "group", g, message);
+    } else {
+      p.file = c.path().string();
+      p.key = "cfd.boundaries";
+      p.value = g;
+      p.message = message;
+    }
+    problems.push_back(std::move(p));
+  }
+  if (!problems.empty()) throw casefile::CaseError(std::move(problems));
 }
 
 }  // namespace rotorship::cfd::mesh

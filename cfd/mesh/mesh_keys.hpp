@@ -10,6 +10,9 @@
 //   cfd.mesh.refinement[]    center [vector3 length], half_size [vector3 length], cell_size [length]
 //   cfd.domain.x, .y         [min, max] lengths (x North, y East); cfd.domain.height (top at z = -height)
 //   cfd.boxes[]              group [text], x [min, max], y [min, max], height [length]
+//   cfd.geometry.file        a .geo, STEP or BREP solid cut out of the domain (geometry_file.hpp),
+//                            relative to the case file; .group (STEP/BREP), .frame (earth |
+//                            east-north-up), .scale, .offset [vector3 length]
 
 #include "coupling/case/case_file.hpp"
 #include "coupling/case/case_schema.hpp"
@@ -27,5 +30,13 @@ bool case_reads_mesh_file(const casefile::CaseFile& c);
 /// for generation is missing or inconsistent ([min, max] not two increasing
 /// values, a box outside the domain, ...).
 MeshGenSpec mesh_spec_from_case(const casefile::CaseFile& c);
+
+/// The case's geometry file against the domain and the boundary list: opens
+/// it (Gmsh: not while other code holds Gmsh open) and throws
+/// casefile::CaseError when a group of `mapped` (the cfd.boundaries groups)
+/// is no side, box or geometry group (naming the file, the group and the
+/// groups there are), or GeometryError when the geometry does not close or
+/// leaves the domain. Does nothing for a case without cfd.geometry.
+void check_case_geometry(const casefile::CaseFile& c, const MeshGenSpec& spec, const std::vector<std::string>& mapped);
 
 }  // namespace rotorship::cfd::mesh

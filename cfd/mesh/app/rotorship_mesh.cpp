@@ -44,7 +44,7 @@ casefile::Schema mesh_tool_schema(const std::filesystem::path& case_file) {
     if (top == "cfd" && it->second.IsMap()) {
       for (auto jt = it->second.begin(); jt != it->second.end(); ++jt) {
         const std::string key = jt->first.Scalar();
-        if (key != "mesh" && key != "domain" && key != "boxes") s.section_owned_elsewhere("cfd." + key, "read by rotorship-cfd");
+        if (key != "mesh" && key != "domain" && key != "boxes" && key != "geometry") s.section_owned_elsewhere("cfd." + key, "read by rotorship-cfd");
       }
     } else if (top != "case" && top != "atmosphere" && top != "wind" && top != "coupling" && top != "cfd") {
       s.section_owned_elsewhere(top, "read by another part of rotorship");
@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
     mesh::MeshSource source;
     mesh::TetMesh m;
     if (mesh::case_reads_mesh_file(c) || (target_cells == 0 && algorithm.empty() && !no_cache)) {
-      m = mesh::load_case_mesh(c, cache_dir, &source, threads);
+      const std::vector<std::string> no_boundaries;  // the geometry's checks only: the boundary list is the CFD's
+      m = mesh::load_case_mesh(c, cache_dir, &source, threads, &no_boundaries);
     } else {
       mesh::MeshGenSpec spec = mesh::mesh_spec_from_case(c);
       spec.threads = threads;
