@@ -5,7 +5,7 @@ set(cfd_mesh_test_sources
   test_sha256.cpp
 )
 if(TARGET rotorship_case)
-  list(APPEND cfd_mesh_test_sources test_mesh_cache.cpp)
+  list(APPEND cfd_mesh_test_sources test_mesh_cache.cpp test_geometry_file.cpp)
 endif()
 rotorship_add_catch_test(test_cfd_mesh
   SOURCES ${cfd_mesh_test_sources}
