@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "coupling/case/ship_keys.hpp"
+
 
 namespace rotorship::cfd::app {
 
@@ -14,7 +16,7 @@ CaseSetup read_case_setup(const casefile::CaseFile& c) {
   s.pressure = c.quantity("atmosphere.pressure");
   s.params.gas.gamma = c.quantity("atmosphere.gamma");
   s.wind.speed = c.quantity("wind.speed");
-  s.wind.from_direction = c.quantity("wind.from_direction");
+  s.wind.from_direction = casefile::wind_from_direction(c);  // the ship section's, if any
   s.wind.kind = bc::WindProfile::parse_kind(c.text("wind.profile"));
   s.wind.reference_height = c.quantity("wind.reference_height");
   s.wind.power_law_exponent = c.quantity("wind.power_law_exponent");

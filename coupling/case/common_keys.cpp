@@ -1,5 +1,7 @@
 #include "common_keys.hpp"
 
+#include "ship_keys.hpp"
+
 namespace rotorship::casefile {
 
 void declare_common_keys(Schema& s) {
@@ -48,6 +50,7 @@ void declare_common_keys(Schema& s) {
       .defaults("600 s").positive();
   s.text("coupling.airwake_database", "one-way mode: the airwake database file written by a rotor-free CFD run")
       .defaults("");
+  declare_ship_keys(s);
 }
 
 }  // namespace rotorship::casefile

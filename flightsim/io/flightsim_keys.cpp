@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "coupling/case/common_keys.hpp"
+#include "coupling/case/ship_keys.hpp"
 #include "coupling/units/units.hpp"
 
 namespace rotorship::flightsim {
@@ -78,7 +79,7 @@ FlightsimCase read_flightsim_case(const casefile::CaseFile& c) {
   f.density = c.quantity("atmosphere.density");
   f.speed_of_sound = c.quantity("flightsim.speed_of_sound");
   f.wind.speed = c.quantity("wind.speed");
-  f.wind.from_direction = c.quantity("wind.from_direction");
+  f.wind.from_direction = casefile::wind_from_direction(c);  // the ship section's, if any
   const std::string prof = c.text("wind.profile");
   f.wind.profile = prof == "power-law" ? WindProfile::power_law : prof == "log-law" ? WindProfile::log_law : WindProfile::uniform;
   f.wind.reference_height = c.quantity("wind.reference_height");

@@ -1,4 +1,4 @@
 rotorship_add_catch_test(test_case_file
-  SOURCES test_units.cpp test_case_file.cpp
+  SOURCES test_units.cpp test_case_file.cpp test_ship_keys.cpp
   LIBS rotorship_case
   LABELS unit)
