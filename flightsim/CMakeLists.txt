@@ -14,6 +14,7 @@ add_library(rotorship_flightsim_model STATIC
   trim/trim.cpp
   model/simulation.cpp
   pilot/pilot_model.cpp
+  pilot/approach_path.cpp
   io/history_writer.cpp
   io/loads_message.cpp
 )
@@ -22,7 +23,7 @@ target_link_libraries(rotorship_flightsim_model PUBLIC Eigen3::Eigen yaml-cpp ro
 target_compile_definitions(rotorship_flightsim_model PRIVATE ROTORSHIP_SOURCE_DIR="${ROTORSHIP_SOURCE_DIR}")
 
 # the case-file reading needs coupling/case (rotorship_case)
-add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp)
+add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp io/approach_keys.cpp)
 target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case)
 if(TARGET rotorship_protocol)
   target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_protocol)

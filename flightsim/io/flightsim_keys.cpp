@@ -4,6 +4,7 @@
 
 #include "coupling/case/common_keys.hpp"
 #include "coupling/case/ship_keys.hpp"
+#include "flightsim/io/approach_keys.hpp"
 #include "coupling/units/units.hpp"
 
 namespace rotorship::flightsim {
@@ -44,8 +45,10 @@ void declare_flightsim_keys(casefile::Schema& s) {
   s.quantity("flightsim.pilot.heading_gain", Dimension::dimensionless, "pedals per heading error, in/rad").defaults("6.14").at_least(0.0);
   s.quantity("flightsim.pilot.yaw_rate_gain", Dimension::dimensionless, "pedals per yaw rate, in/(rad/s)").defaults("4.34").at_least(0.0);
   s.quantity("flightsim.pilot.heading_integral_gain", Dimension::dimensionless, "pedals per integrated heading error, in/(rad s)").defaults("1.44").at_least(0.0);
-  s.choice("flightsim.trajectory.kind", {"station-keeping", "waypoints"},
-           "station-keeping: hold flightsim.initial; waypoints: a timed path (the ship approach)").defaults("station-keeping");
+  s.choice("flightsim.trajectory.kind", {"station-keeping", "waypoints", "approach"},
+           "station-keeping: hold flightsim.initial; waypoints: a timed path; approach: a timed approach to a hover "
+           "with a speed schedule (flightsim.trajectory.approach, the ship approach)").defaults("station-keeping");
+  declare_approach_keys(s);
   s.section_list("flightsim.trajectory.waypoints", "timed path points, times increasing (kind: waypoints)");
   s.quantity("flightsim.trajectory.waypoints[].time", Dimension::time, "time of the point").required();
   s.quantity("flightsim.trajectory.waypoints[].north", Dimension::length, "North").required();
@@ -125,6 +128,10 @@ FlightsimCase read_flightsim_case(const casefile::CaseFile& c) {
       if (!(f.waypoints[i].time > f.waypoints[i - 1].time))
         throw casefile::CaseError({{c.path().string(), 0, 0, "flightsim.trajectory.waypoints[" + std::to_string(i) + "].time",
                                     std::to_string(f.waypoints[i].time) + " s", "waypoint times must increase"}});
+  } else if (c.text("flightsim.trajectory.kind") == "approach") {
+    const ApproachPath path = approach_from_case(c);
+    check_approach_start(c, path, f.initial_position, f.initial_heading, f.ground_speed, f.track);
+    f.waypoints = path.waypoints(c.quantity("flightsim.trajectory.approach.waypoint_interval"));
   } else {
     f.waypoints.push_back({0.0, f.initial_position, f.initial_heading});
   }
