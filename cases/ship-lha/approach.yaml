@@ -70,7 +70,8 @@ cfd:
       model: actuator-disk
       loading: flightsim-thrust
       hub_position: [-326.98 ft, 131.98 ft, -110 ft]
-      shaft_axis: [1, 0, 0]
+      shaft_axis: [1, 0, 0]               # to starboard (North) for heading 270; the flight sim sets it each step
+      azimuth_reference: [0, 1, 0]        # aft (East)
       radius: 5.5 ft
       gaussian_width: 2 m
       radial_stations: 5

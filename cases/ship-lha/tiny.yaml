@@ -1,8 +1,8 @@
 # The approach case in miniature, for CI (tests/process/coupled): the LHA of
 # approach.yaml on a very coarse mesh (60 m far field, 20 m at the ship, 8 m
-# on the path's start), 0.02 s of trim flow and 5 coupled steps (0.05 s)
-# two-way. It checks the plumbing (the geometry file's mesh, the ship's wind,
-# the approach trajectory's trim and the two-way exchange), not the physics.
+# over spot 8), 0.02 s of trim flow and 5 coupled steps (0.05 s) two-way,
+# hovering 15 ft over spot 8. It checks the plumbing (the geometry file's
+# mesh, the ship's wind, the two-way exchange), not the physics.
 #   tools/rotorship run cases/ship-lha/tiny.yaml
 case:
   name: ship-lha-tiny
@@ -40,7 +40,7 @@ cfd:
       - center: [-10 m, -125 m, -20 m]
         half_size: [40 m, 140 m, 22 m]
         cell_size: 20 m
-      - {center: [-99.7 m, 40.2 m, -33.5 m], half_size: [12 m, 12 m, 10 m], cell_size: 8 m}
+      - {center: [-9.1 m, -50.3 m, -22.9 m], half_size: [12 m, 12 m, 8 m], cell_size: 8 m}
   boundaries:
     - {group: ground, type: slip-wall}   # the sea
     - {group: deck, type: slip-wall}
@@ -56,8 +56,9 @@ cfd:
     - name: tail
       model: actuator-disk
       loading: flightsim-thrust
-      hub_position: [-326.98 ft, 131.98 ft, -110 ft]
-      shaft_axis: [1, 0, 0]
+      hub_position: [-30 ft, -165 ft, -75 ft]
+      shaft_axis: [1, 0, 0]               # to starboard (North) for heading 270; the flight sim sets it each step
+      azimuth_reference: [0, 1, 0]        # aft (East)
       radius: 5.5 ft
       gaussian_width: 4 m
       radial_stations: 5
@@ -90,19 +91,9 @@ cfd:
     after_trim: true
 flightsim:
   gross_weight: 16000 lb
-  # The start of the approach (it must be; the trajectory checks it): 420 ft from the hover
-  # point on the 45 deg line from the port quarter, 110 ft up (50 ft above the deck), at 25 kt.
-  initial: {north: -326.985 ft, east: 131.985 ft, altitude: 110 ft, heading: 270 deg}
-  trim: {ground_speed: 24.884 kt, track: 315 deg}
-  trajectory:
-    kind: approach
-    approach:
-      hover: {north: -30 ft, east: -165 ft, altitude: 75 ft}   # 15 ft over spot 8 (deck at 60 ft)
-      from_bearing: 135 deg      # from the port quarter (South-East of the spot; the bow is West)
-      distance: 420 ft
-      start_height: 35 ft
-      deceleration_time: 20 s
-      letdown: 8 ft              # the CG 7 ft over the deck at 24 s [E]: wheels about on it (no landing gear is modelled)
-      letdown_time: 4 s
-      heading: 270 deg
+  # Station keeping 15 ft over spot 8 (the approach's end): in hover the thrust the CFD spreads
+  # at step 0 is the trim's, which the CI test checks (in the approach's 25 kt the blade loads
+  # vary round the azimuth, and the first step's sum is not the trim's mean).
+  initial: {north: -30 ft, east: -165 ft, altitude: 75 ft, heading: 270 deg}
+  trajectory: {kind: station-keeping}
   output_interval: 0.01 s

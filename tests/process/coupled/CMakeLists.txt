@@ -7,6 +7,14 @@ if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-sess
                    ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
   set_tests_properties("coupled: two-way run of rotorship-cfd (2 ranks) and rotorship-flightsim, 5 steps"
                        PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
+  # The LHA of cases/ship-lha (its geometry file's mesh, the ship's wind) hovering over spot 8 in
+  # 30 kt: the first step's thrust within 0.1 % of the trim's mean (measured: 0.02 %).
+  add_test(NAME "coupled: two-way run over the LHA's spot 8 (cases/ship-lha/tiny.yaml), 5 steps"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way.sh $<TARGET_FILE:rotorship-cfd>
+                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                   ${PROJECT_SOURCE_DIR}/cases/ship-lha/tiny.yaml 1e-3)
+  set_tests_properties("coupled: two-way run over the LHA's spot 8 (cases/ship-lha/tiny.yaml), 5 steps"
+                       PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
   # A positivity failure in the same run: failure checkpoint, cause, the peer told through exit.cfd.
   add_test(NAME "coupled: a positivity failure of a two-way run stops both programs with the cell and a checkpoint"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_failure.sh $<TARGET_FILE:rotorship-cfd>

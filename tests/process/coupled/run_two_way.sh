@@ -5,9 +5,12 @@
 # simulation's history covers the run; the CFD saw the rotor (its thrust is
 # the flight sim's, within the sweep's round-off); a second start on the
 # same directory is refused.
-#   run_two_way.sh CFD_EXE FLIGHTSIM_EXE SESSION_EXE CASE
+#   run_two_way.sh CFD_EXE FLIGHTSIM_EXE SESSION_EXE CASE [THRUST_REL_TOL]
+# THRUST_REL_TOL (default 0: round-off only) allows the first step's thrust to
+# differ from the trim's mean by that fraction: in a strong wind the blade
+# loads vary round the azimuth, and one step's sum is not the revolution's mean.
 set -euo pipefail
-cfd=$1 fs=$2 session=$3 case_file=$4
+cfd=$1 fs=$2 session=$3 case_file=$4 thrust_rel_tol=${5:-0}
 work=$(mktemp -d /tmp/rotorship-two-way.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 ex=$work/exchange
@@ -36,7 +39,7 @@ rows=$(($(wc -l <"$work/fs/history.csv") - 1))
 # The thrust the CFD spreads at coupling step 0 equals the flight simulation's
 # trim thrust: eq. 6 is renormalised so the cells return exactly the sent
 # forces (the log rounds the flight sim's figure to 1 lbf).
-/usr/bin/python3 - "$work/cfd.log" "$work/fs.log" <<'PY'
+/usr/bin/python3 - "$work/cfd.log" "$work/fs.log" "$thrust_rel_tol" <<'PY'
 import re, sys
 cfd = re.findall(r"rotor main t=\S+ s T=([0-9.eE+-]+) N", open(sys.argv[1]).read())
 fs = re.findall(r"thrust ([0-9.]+) lbf", open(sys.argv[2]).read())
@@ -44,7 +47,7 @@ if not cfd or not fs:
     print("FAIL: no main-rotor thrust in the logs"); sys.exit(1)
 t_cfd, t_fs = float(cfd[0]), float(fs[0]) * 4.4482216152605
 print(f"main-rotor thrust at step 0: CFD {t_cfd:.1f} N, flight-sim trim {t_fs:.1f} N")
-if abs(t_cfd - t_fs) > 0.5 * 4.4482216152605 + 1e-6 * t_fs:
+if abs(t_cfd - t_fs) > 0.5 * 4.4482216152605 + (1e-6 + float(sys.argv[3])) * t_fs:
     print("FAIL: the CFD's thrust is not the flight simulation's"); sys.exit(1)
 PY
 # A second CFD on the same (finished) directory is refused with a message.
@@ -59,6 +62,8 @@ ex2=$work/exchange2
 mkdir -p "$ex2"
 "$session" create --dir "$ex2" --step 0.01 --case-file "$case_file" >/dev/null
 sed 's/^case:$/case:  # another case/' "$case_file" >"$work/other.yaml"
+# A geometry file the case names relative to itself goes with the copy.
+for g in "$(dirname "$case_file")"/*.geo; do [ -e "$g" ] && cp "$g" "$work/"; done
 start=$(date +%s)
 "$fs" "$case_file" --mode two-way --exchange "$ex2" --out "$work/fs2" --no-plot >"$work/fs2.log" 2>&1 &
 fs_pid=$!
