@@ -13,7 +13,7 @@ deck_width = 118.1 * ft; // flight deck width, 36.0 m [S: WK, GS]; the hull is a
 draft = 26 * ft;        // 7.9 m [S: MW, WK1]; below the sea, cut away by the domain
 deck_height = 60 * ft;  // flight deck above the waterline, 18.3 m [E: not found]
 
-island_aft = 340 * ft;  // island 340-570 ft aft... [E: not found] (4(b): X [-570, -340] ft)
+island_aft = 340 * ft;  // island 340-570 ft forward of the stern = 250-480 ft aft of the bow [E: not found]
 island_fwd = 570 * ft;
 island_inboard = 19 * ft;  // Y [19, 59.05] ft: outboard face on the starboard deck edge [E]
 island_top = 130 * ft;     // 70 ft above the deck [E]
