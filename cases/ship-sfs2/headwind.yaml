@@ -1,0 +1,75 @@
+# The TTCP Simple Frigate Shape 2 (SFS2), rotor-free airwake in a headwind:
+# the benchmark ship-airwake codes are first checked on (geometry.md section
+# 3). Inviscid, the sea a slip surface, 40 kt over the deck from dead ahead
+# (WOD 0). Workstation size. The ship and its labels: README.md.
+#   tools/rotorship run cases/ship-sfs2/headwind.yaml       (the CFD alone: no rotor)
+#   build/cfd/mesh/rotorship-mesh cases/ship-sfs2/headwind.yaml
+# Earth frame x North, y East, z down; the stern's waterline at the origin,
+# the bow at y = -138.7 m (West), starboard North.
+case:
+  name: ship-sfs2-headwind
+  description: SFS2 rotor-free airwake, headwind (WOD 0), workstation mesh
+atmosphere:
+  density: 1.225 kg/m^3
+  pressure: 101325 Pa
+ship:
+  heading: 270 deg          # bow West
+  wind_over_deck: 0 deg     # headwind: the flow along the ship, bow to stern (+y)
+wind:
+  speed: 40 kt              # [E] a wind-tunnel-like reference speed; inviscid results scale with it (time with length / speed)
+  profile: uniform
+coupling:
+  duration: 20 s            # about 1.5 flow-throughs of the 300 m wake region at 20.6 m/s
+cfd:
+  cfl: 0.9
+  scheme:
+    order: 2
+    limiter: true
+  domain:
+    x: [-100 m, 100 m]
+    y: [-250 m, 300 m]
+    height: 80 m
+  geometry:
+    file: sfs2.geo
+    frame: east-north-up
+  mesh:
+    cell_size: 12 m           # 40 ft, the script's far field [G]
+    refinement:
+      - center: [0 m, -69 m, -6 m]     # the whole ship: 10 ft cells as the script's body, bow and sea [G]
+        half_size: [12 m, 74 m, 8 m]
+        cell_size: 3 m
+      - center: [0 m, -15.2 m, -12.95 m]  # the script's wake box: 150 ft wide, 85 ft high, 200 ft forward to 100 ft aft of the stern [G]
+        half_size: [22.9 m, 45.7 m, 12.95 m]
+        cell_size: 3 m                  # the script's 5 ft (1.52 m) here is 8 times as many cells: the paper-like size
+  boundaries:
+    - {group: ground, type: slip-wall}   # the sea
+    - {group: deck, type: slip-wall}
+    - {group: hangar_face, type: slip-wall}
+    - {group: ship, type: slip-wall}
+    - {group: west, type: inflow}
+    - {group: east, type: outflow}
+    - {group: north, type: far-field}
+    - {group: south, type: far-field}
+    - {group: top, type: far-field}
+  output:
+    progress_every: 200
+    snapshot_interval: 5 s
+    slice_interval: 0.5 s
+    probe_interval: 0.01 s
+    checkpoint_interval: 10 s
+    slices:
+      - name: centre_plane                # vertical plane on the centreline, over the deck and its wake
+        origin: [0 m, -60 m, -0.2 m]
+        u_axis: [0 m, 120 m, 0 m]
+        v_axis: [0 m, 0 m, -30 m]
+        nu: 241
+        nv: 61
+      - name: deck_plane                  # horizontal plane at the hangar's height, 35 ft
+        origin: [-30 m, -60 m, -10.67 m]
+        u_axis: [0 m, 120 m, 0 m]
+        v_axis: [60 m, 0 m, 0 m]
+        nu: 241
+        nv: 121
+    probes:
+      - {name: over_deck, position: [0 m, -13.7 m, -10.67 m]}   # mid-deck, at the hangar's roof height
+      - {name: upstream, position: [0 m, -230 m, -20 m]}
