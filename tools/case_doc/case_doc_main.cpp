@@ -6,6 +6,11 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
+
+#include "cfd/mesh/geometry_file.hpp"
+#include "cfd/mesh/mesh_keys.hpp"
 
 #include "cfd/app/cfd_keys.hpp"
 #include "coupling/case/case_file.hpp"
@@ -40,8 +45,18 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    (void)rotorship::casefile::CaseFile::load(check, schema);
+    const auto c = rotorship::casefile::CaseFile::load(check, schema);
+    // A geometry file: opened, checked against the domain and the boundary list.
+    if (c.has("cfd.geometry.file")) {
+      namespace mesh = rotorship::cfd::mesh;
+      std::vector<std::string> mapped;
+      for (const auto& b : c.items("cfd.boundaries")) mapped.push_back(b.text("group"));
+      mesh::check_case_geometry(c, mesh::mesh_spec_from_case(c), mapped);
+    }
   } catch (const rotorship::casefile::CaseError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const rotorship::cfd::mesh::GeometryError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }

@@ -13,4 +13,10 @@ if(TARGET rotorship-case-doc)
                    $<TARGET_FILE:rotorship-case-doc> --check ${CMAKE_CURRENT_SOURCE_DIR}/broken_case.yaml)
   set_tests_properties("case file with errors is refused with every problem listed" PROPERTIES
     LABELS "regression;coupling" TIMEOUT 30)
+  add_test(NAME "case file whose boundary names a group its geometry file lacks is refused, naming file and groups"
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_refused.sh
+                   "ship_bad_group.yaml:15.*'superstructure'.*lha.geo has the groups deck, hull, island"
+                   $<TARGET_FILE:rotorship-case-doc> --check ${CMAKE_CURRENT_SOURCE_DIR}/ship_bad_group.yaml)
+  set_tests_properties("case file whose boundary names a group its geometry file lacks is refused, naming file and groups"
+    PROPERTIES LABELS "regression;coupling" TIMEOUT 30)
 endif()
