@@ -88,7 +88,7 @@ cfd:
       - {name: upstream, position: [-100 m, -400 m, -30 m]}
   airwake_database:                       # written by the rotor-free run that one-way mode needs
     lower: [-120 m, -75 m, -45 m]
-    upper: [15 m, 60 m, -8 m]
+    upper: [15 m, 60 m, -18.6 m]         # above the deck (z = -18.29 m): no point inside the ship
     nx: 28
     ny: 28
     nz: 9
