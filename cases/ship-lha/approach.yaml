@@ -1,7 +1,7 @@
 # The paper's ship case (Alpman et al. 2007, "Results for Approach to the
 # LHA"): the UH-60A flies the last 24 s of an approach to landing spot 8 of an
 # LHA-class ship, bow West, in a steady 30 kt wind over the deck at 30 deg,
-# fully coupled. Workstation size (about 2 cores for an afternoon); the ship,
+# fully coupled. Workstation size (estimated 5-6 h two-way on 2 shared cores); the ship,
 # the path and every estimate are in README.md.
 #   tools/rotorship run cases/ship-lha/approach.yaml              (two-way)
 #   tools/rotorship run cases/ship-lha/approach.yaml --mode none  (Pitt-Peters, steady wind)
