@@ -2,12 +2,14 @@
 
 #include <stdexcept>
 
+#include "coupling/case/ship_keys.hpp"
+
 namespace rotorship::wind {
 
 WindProfile read_wind_profile(const casefile::CaseFile& c) {
   WindProfile w;
   w.speed = c.quantity("wind.speed");
-  w.from_direction = c.quantity("wind.from_direction");
+  w.from_direction = casefile::wind_from_direction(c);  // the ship section's, if the case has one
   try {
     w.kind = WindProfile::parse_kind(c.text("wind.profile"));
   } catch (const std::invalid_argument& e) {

@@ -25,3 +25,9 @@ foreach(program rotorship-flightsim rotorship-cfd)
                        PROPERTIES LABELS "regression;coupling" TIMEOUT 30
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+add_test(NAME "coupling: a case file whose boundary names a group its geometry file lacks is refused, naming file and groups"
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_refused.sh
+                 "ship_bad_group.yaml:15.*'superstructure'.*lha.geo has the groups deck, hull, island"
+                 $<TARGET_FILE:rotorship-case-doc> --check ${CMAKE_CURRENT_SOURCE_DIR}/ship_bad_group.yaml)
+set_tests_properties("coupling: a case file whose boundary names a group its geometry file lacks is refused, naming file and groups"
+  PROPERTIES LABELS "regression;coupling" TIMEOUT 30)

@@ -3,6 +3,7 @@ set(cfd_mesh_test_sources
   test_mesh_check.cpp
   test_mesh_generator.cpp
   test_sha256.cpp
+  test_geometry_file.cpp
   test_mesh_cache.cpp
 )
 rotorship_add_catch_test(test_cfd_mesh
