@@ -31,6 +31,7 @@
 #include "coupling/units/units.hpp"
 #include "flightsim/gust/air_velocity_field.hpp"
 #include "flightsim/model/simulation.hpp"
+#include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/pilot/approach_path.hpp"
 #include "flightsim/pilot/pilot_model.hpp"
 #include "flightsim/trim/trim.hpp"
