@@ -25,6 +25,7 @@ target_compile_definitions(rotorship_flightsim_model PRIVATE ROTORSHIP_SOURCE_DI
 add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp)
 target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case)
 if(TARGET rotorship_protocol)
+  target_sources(rotorship_flightsim_io PRIVATE io/sim_checkpoint.cpp)
   target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_protocol)
   target_compile_definitions(rotorship_flightsim_io PUBLIC ROTORSHIP_HAVE_PROTOCOL=1)
 endif()

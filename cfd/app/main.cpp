@@ -1,6 +1,6 @@
 // rotorship-cfd: the MPI-parallel Euler solver of the rotor/ship airwake.
 //   mpirun -np N rotorship-cfd CASE.yaml --standalone [--out DIR] [--restart DIR]
-//   mpirun -np N rotorship-cfd CASE.yaml --exchange DIR [--out DIR]
+//   mpirun -np N rotorship-cfd CASE.yaml --exchange DIR [--out DIR] [--restart OUT/checkpoints/step_N]
 // Standalone: rotor-free airwake (or actuator-disk rotors from cfd.rotors[]);
 // two-way: coupled with rotorship-flightsim through the exchange directory.
 // Both run the one time loop of time_loop.hpp, with one outputs scheduler
@@ -27,6 +27,7 @@
 #include "cfd/coupled/two_way_run.hpp"
 #include "cfd/flow/euler_solver.hpp"
 #include "cfd/io/checkpoint.hpp"
+#include "cfd/io/step_checkpoint.hpp"
 #include "cfd/mesh/mesh_cache.hpp"
 #include "cfd/mesh/mesh_check.hpp"
 #include "cfd/parallel/local_mesh.hpp"
@@ -62,7 +63,10 @@ std::optional<int> parse_command_line(int argc, char** argv, const parallel::Com
   cli.add_option("--exchange", o.exchange_dir,
                  "two-way coupled run with rotorship-flightsim through this exchange directory");
   cli.add_option("--out", o.out_dir, "output directory (default out/<case.name>)");
-  cli.add_option("--restart", o.restart_dir, "checkpoint directory to continue from (same rank count)");
+  cli.add_option("--restart", o.restart_dir,
+                 "checkpoint directory to continue from, on any rank count; two-way: a step checkpoint "
+                 "<out>/checkpoints/step_N, the session naming its run as parent_run and N as restart_step "
+                 "(tools/rotorship run CASE --restart RUN_DIR)");
   cli.add_option("--mesh-cache", o.cache_dir, "mesh cache directory (default <out>/../mesh_cache)");
   cli.add_option("--max-steps", o.max_steps, "stop after this many steps (standalone; tests, benchmarks)");
   cli.add_option("--mesh-threads", o.mesh_threads, "threads for mesh generation on rank 0");
@@ -149,6 +153,7 @@ coupled::TwoWaySettings two_way_settings(const casefile::CaseFile& cf, const app
   ts.steps = std::lround(cf.quantity("coupling.duration") / ts.coupling_step);
   ts.trim_time = cf.quantity("coupling.trim_time");
   ts.progress_every = std::max(1, setup.output.progress_every / 10);
+  ts.checkpoint_interval = cf.integer("coupling.checkpoint_interval");
   return ts;
 }
 
@@ -168,6 +173,18 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   if (comm.is_root()) protocol::make_output_directory(out);  // 0750, a world-writable one refused
   comm.barrier();
 
+  // A two-way run resumes from a step checkpoint of the same case.
+  std::optional<io::StepCheckpointInfo> resume;
+  if (!o.standalone && !o.restart_dir.empty()) {
+    resume = io::read_step_checkpoint_info(o.restart_dir);
+    const std::string hash = protocol::case_file_hash(o.case_path);
+    if (resume->case_hash != hash)
+      throw std::runtime_error(o.restart_dir + " was written for a case with hash " + resume->case_hash + ", " +
+                               o.case_path + " has hash " + hash + " (another case file, or it changed)");
+    if (comm.is_root()) io::restore_probes(o.restart_dir, out / "probes.csv");
+    comm.barrier();
+  }
+
   const auto t_setup = std::chrono::steady_clock::now();
   const flow::FvMesh fvm = load_mesh(cf, setup, o, comm);
   const std::unique_ptr<flow::EulerSolver> solver = make_solver(fvm, comm, cf, setup, registries, o.restart_dir);
@@ -175,6 +192,7 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   // The one-way airwake database is written by a standalone (rotor-free) run.
   app::OutputScheduler outputs(*solver, sampler, setup.output, o.standalone ? setup.airwake : std::nullopt, out,
                                !o.restart_dir.empty());
+  if (resume) outputs.restore_schedule(*resume);
   print_solver_line(*solver, setup, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count());
 
   app::RunResult result;
@@ -184,8 +202,23 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   } else {
     protocol::ParticipantOptions po = protocol::participant_options_from_case(cf);
     po.case_hash = protocol::case_file_hash(o.case_path);
+    po.restart_step = resume ? resume->step : 0;
     coupled::CfdExchange exchange(comm, o.exchange_dir, po);
-    const coupled::TwoWaySettings ts = two_way_settings(cf, setup);
+    if (resume && exchange.parent_run() != resume->run) {
+      const std::string why = o.restart_dir + " is a checkpoint of run " + resume->run + ", but the session in " +
+                              o.exchange_dir + " continues run '" + exchange.parent_run() + "' (parent_run)";
+      exchange.finish(protocol::ExitStatus::error, "rotorship-cfd refused the restart: " + why);
+      throw std::runtime_error(why);
+    }
+    coupled::TwoWaySettings ts = two_way_settings(cf, setup);
+    ts.case_hash = po.case_hash;
+    if (resume) {
+      ts.restart_step = resume->step;
+      ts.restart_t0 = resume->coupled_t0;
+      if (comm.is_root())
+        std::printf("two-way: resuming run %s at coupling step %lld (CFD t = %.6f s) from %s\n", resume->run.c_str(),
+                    static_cast<long long>(resume->step), resume->time, o.restart_dir.c_str());
+    }
     if (comm.is_root())
       std::printf("two-way: run %s in %s, %lld coupling steps of %.4f s after %.3f s of trim flow\n",
                   exchange.run_id().c_str(), o.exchange_dir.c_str(), static_cast<long long>(ts.steps),

@@ -113,6 +113,25 @@ void OutputScheduler::write_final() {
   }
 }
 
+fs::path OutputScheduler::write_step_checkpoint(io::StepCheckpointInfo stamp) {
+  stamp.next_snapshot = m_t_snap;
+  stamp.next_slice = m_t_slice;
+  stamp.next_probe = m_t_probe;
+  stamp.next_checkpoint = m_t_ckpt;
+  stamp.snapshots = m_snapshots;
+  const fs::path dir = io::write_step_checkpoint(m_solver, m_out / "checkpoints", stamp, m_out / "probes.csv");
+  if (m_solver.comm().is_root()) std::printf("checkpoint: coupling step %lld in %s\n", static_cast<long long>(stamp.step), dir.string().c_str());
+  return dir;
+}
+
+void OutputScheduler::restore_schedule(const io::StepCheckpointInfo& from) {
+  m_t_snap = from.next_snapshot;
+  m_t_slice = from.next_slice;
+  m_t_probe = from.next_probe;
+  m_t_ckpt = from.next_checkpoint;
+  m_snapshots = from.snapshots;
+}
+
 fs::path OutputScheduler::write_failure_checkpoint() {
   const fs::path dir = m_out / "checkpoint_failure";
   io::write_checkpoint(m_solver, dir);

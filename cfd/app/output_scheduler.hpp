@@ -16,6 +16,7 @@
 #include "cfd/app/case_setup.hpp"
 #include "cfd/flow/euler_solver.hpp"
 #include "cfd/io/probe_recorder.hpp"
+#include "cfd/io/step_checkpoint.hpp"
 #include "cfd/sample/point_sampler.hpp"
 
 namespace rotorship::airwake {
@@ -40,6 +41,13 @@ class OutputScheduler {
   void write_final();
   /// Collective. The solver's state to <out>/checkpoint_failure; returns that directory.
   std::filesystem::path write_failure_checkpoint();
+  /// Collective. A two-way run's checkpoint of a coupling step under
+  /// <out>/checkpoints (cfd/io/step_checkpoint.hpp), with this schedule and
+  /// probes.csv as they are now; returns its directory.
+  std::filesystem::path write_step_checkpoint(io::StepCheckpointInfo stamp);
+  /// A resumed run: the schedule and snapshot collection as the checkpoint
+  /// `from` had them (so nothing is written twice or skipped).
+  void restore_schedule(const io::StepCheckpointInfo& from);
 
  private:
   void write_fields(bool force);

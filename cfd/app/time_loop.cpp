@@ -29,6 +29,7 @@ RunResult run_time_loop(flow::EulerSolver& solver, time::RunMode& mode, OutputSc
     }
     mode.end_segment(info);
     if (seg.outputs == time::SegmentOutputs::at_end) outputs.write_due();
+    if (const auto due = mode.checkpoint_due()) outputs.write_step_checkpoint(*due);
   }
   outputs.write_final();
   mode.finish();

@@ -4,7 +4,8 @@
 //   for each segment the mode begins:
 //     step to its end (each step cut to land on the segment's end and on the
 //     next airwake frame), the mode's after_step, outputs if per step
-//     the mode's end_segment, outputs if per segment
+//     the mode's end_segment, outputs if per segment, the step checkpoint
+//     if the mode says one is due (two-way: cfd/io/step_checkpoint.hpp)
 //   final outputs (checkpoint, snapshots, ...), the mode's finish
 // and one failure path: a step that leaves a non-positive density or
 // pressure (flow::PositivityError, which names the rank, cell, position and

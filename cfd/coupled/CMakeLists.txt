@@ -3,4 +3,4 @@
 # rotorship-cfd's time loop.
 add_library(rotorship_cfd_coupled cfd_exchange.cpp two_way_run.cpp)
 target_include_directories(rotorship_cfd_coupled PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotorship_cfd_coupled PUBLIC rotorship_cfd_sample rotorship_cfd_source rotorship_protocol)
+target_link_libraries(rotorship_cfd_coupled PUBLIC rotorship_cfd_sample rotorship_cfd_source rotorship_cfd_io rotorship_protocol)

@@ -24,7 +24,26 @@ time::Segment segment_to(double target, time::SegmentOutputs outputs) {
 
 TwoWayRun::TwoWayRun(flow::EulerSolver& solver, const sample::PointSampler& sampler, CfdExchange& exchange,
                      const TwoWaySettings& settings)
-    : m_solver(solver), m_sampler(sampler), m_exchange(exchange), m_settings(settings) {}
+    : m_solver(solver), m_sampler(sampler), m_exchange(exchange), m_settings(settings) {
+  if (settings.restart_step >= 0) {
+    // Resumed between steps restart_step - 1 and restart_step: no trim flow.
+    m_phase = Phase::coupled;
+    m_step = settings.restart_step - 1;
+    m_t0 = settings.restart_t0;
+    m_wall0 = std::chrono::steady_clock::now();
+  }
+}
+
+std::optional<io::StepCheckpointInfo> TwoWayRun::checkpoint_due() {
+  if (m_checkpoint_step < 0) return std::nullopt;
+  io::StepCheckpointInfo c;
+  c.run = m_exchange.run_id();
+  c.case_hash = m_settings.case_hash;
+  c.step = m_checkpoint_step;
+  c.coupled_t0 = m_t0;
+  m_checkpoint_step = -1;
+  return c;
+}
 
 bool TwoWayRun::begin_segment(time::Segment& next) {
   const bool root = m_solver.comm().is_root();
@@ -81,6 +100,7 @@ void TwoWayRun::end_segment(const flow::StepInfo& last) {
     // The coupled clock: flight-sim time t corresponds to CFD time t0 + t.
     m_t0 = m_solver.time();
     m_phase = Phase::coupled;
+    if (m_settings.checkpoint_interval > 0 && m_settings.steps > 0) m_checkpoint_step = 0;
     return;
   }
   m_solver.refresh_derived();
@@ -92,13 +112,16 @@ void TwoWayRun::end_segment(const flow::StepInfo& last) {
   m_exchange.send_velocities(v);
   ++m_stats.coupling_steps;
   coupled_progress(last);
+  const std::int64_t next = m_step + 1;
+  if (m_settings.checkpoint_interval > 0 && next % m_settings.checkpoint_interval == 0 && next < m_settings.steps)
+    m_checkpoint_step = next;
 }
 
 void TwoWayRun::coupled_progress(const flow::StepInfo& info) const {
   const std::int64_t n = m_step;
   if (!m_solver.comm().is_root() || !((n + 1) % m_settings.progress_every == 0 || n + 1 == m_settings.steps)) return;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall0).count();
-  const double rate = static_cast<double>(n + 1) / std::max(wall, 1e-9);
+  const double rate = static_cast<double>(m_stats.coupling_steps) / std::max(wall, 1e-9);
   std::printf("coupled step %lld/%lld  t %.3f s  sub-steps %lld  dt %.3e s  CFL %.3f  res %.3e  %.2f steps/s  ETA %s\n",
               static_cast<long long>(n + 1), static_cast<long long>(m_settings.steps),
               m_loads_time + m_settings.coupling_step, static_cast<long long>(m_stats.substeps), info.dt, info.cfl,

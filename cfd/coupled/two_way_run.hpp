@@ -12,6 +12,10 @@
 // The flight simulation uses those velocities in step n+1 (the paper's
 // one-step lag). finish() writes exit.cfd with status ok, fail() with status
 // error and the reason, so the flight simulation stops naming it.
+// Every `checkpoint_interval` coupling steps (and at step 0, after the trim
+// flow) the time loop writes a step checkpoint (cfd/io/step_checkpoint.hpp);
+// a run resumed from one (`restart_step` >= 0) skips the trim flow and
+// continues the coupled clock where it was.
 
 #include <chrono>
 #include <cstdint>
@@ -29,6 +33,10 @@ struct TwoWaySettings {
   std::int64_t steps = 0;       ///< coupling steps after trim: round(coupling.duration / coupling.step)
   double trim_time = 0.0;       ///< s of CFD time with the trim loads before step 0
   int progress_every = 10;      ///< coupling steps between progress lines (rank 0)
+  std::int64_t checkpoint_interval = 0;  ///< coupling steps between step checkpoints (0: none)
+  std::string case_hash;                 ///< named in the checkpoints
+  std::int64_t restart_step = -1;        ///< >= 0: resumed at this coupling step
+  double restart_t0 = 0.0;               ///< s, the resumed run's coupled clock origin (its checkpoint's)
 };
 
 struct TwoWayStats {
@@ -52,6 +60,7 @@ class TwoWayRun final : public time::RunMode {
   void finish() override;
   /// exit.cfd status error with `error` as the reason.
   void fail(const std::string& error) override;
+  std::optional<io::StepCheckpointInfo> checkpoint_due() override;
 
   const TwoWayStats& stats() const { return m_stats; }
 
@@ -66,7 +75,8 @@ class TwoWayRun final : public time::RunMode {
   TwoWaySettings m_settings;
   TwoWayStats m_stats;
   Phase m_phase = Phase::start;
-  std::int64_t m_step = -1;     ///< the coupling step under way
+  std::int64_t m_step = -1;     ///< the coupling step under way (the last one done between segments)
+  std::int64_t m_checkpoint_step = -1;  ///< the step whose checkpoint is due now (-1: none)
   double m_t0 = 0.0;            ///< CFD time of flight-simulation time 0 (after the trim flow)
   double m_trim_begin = 0.0;    ///< s, CFD time the trim flow started
   double m_loads_time = 0.0;    ///< s, flight-simulation time of the current loads

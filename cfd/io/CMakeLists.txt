@@ -2,6 +2,7 @@
 add_library(rotorship_cfd_io
   vtu_writer.cpp
   checkpoint.cpp
+  step_checkpoint.cpp
   plane_slice.cpp
   probe_recorder.cpp
 )

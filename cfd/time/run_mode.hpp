@@ -9,9 +9,11 @@
 //               (cfd/coupled/two_way_run.hpp)
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "cfd/flow/euler_solver.hpp"
+#include "cfd/io/step_checkpoint.hpp"
 
 namespace rotorship::cfd::time {
 
@@ -37,6 +39,9 @@ class RunMode {
   /// At the segment's end, before its outputs (two-way: samples and sends the
   /// velocities). Collective.
   virtual void end_segment(const flow::StepInfo& last) = 0;
+  /// After a segment's outputs: the step checkpoint due now (run, case hash,
+  /// step, coupled clock; two-way: every coupling.checkpoint_interval steps), or none.
+  virtual std::optional<io::StepCheckpointInfo> checkpoint_due() { return std::nullopt; }
   /// After the final outputs of a completed run: summary line, the peer told.
   virtual void finish() = 0;
   /// The run stopped on `error` (a failure checkpoint is kept): tell whoever

@@ -46,6 +46,10 @@ void declare_common_keys(Schema& s) {
              "two-way: how long each program waits for the exchange session and its peer's hello, counted from "
              "its own start (give it the queue's patience when the two programs are submitted as separate jobs)")
       .defaults("600 s").positive();
+  s.integer("coupling.checkpoint_interval",
+            "two-way: coupling steps between the checkpoints both programs write at the same step (a run resumes "
+            "from the latest step both have: tools/rotorship run CASE --restart RUN_DIR); 0: none")
+      .defaults("100").at_least(0.0);
   s.text("coupling.airwake_database", "one-way mode: the airwake database file written by a rotor-free CFD run")
       .defaults("");
 }

@@ -1,6 +1,9 @@
 // rotorship-flightsim CASE.yaml --mode none|one-way|two-way [--out DIR]
 // Trims (Pitt-Peters), prints the trim, writes the linear model, flies the
 // case's trajectory with the pilot model and writes history.csv and a PNG.
+// Two-way: a checkpoint every coupling.checkpoint_interval steps (and when the
+// run stops on an error) under <out>/checkpoints/flightsim; --restart FILE
+// resumes from one (flightsim/io/sim_checkpoint.hpp).
 
 #include <CLI/CLI.hpp>
 
@@ -21,8 +24,10 @@
 #include "coupling/protocol/output_directory.hpp"
 #include "coupling/protocol/participant.hpp"
 #include "coupling/protocol/process_clock.hpp"
+#include "flightsim/io/sim_checkpoint.hpp"
 #endif
 #include <memory>
+#include <optional>
 #ifdef ROTORSHIP_HAVE_AIRWAKE
 #include "flightsim/gust/airwake_field.hpp"
 #endif
@@ -32,7 +37,7 @@ namespace un = rotorship::units;
 
 int main(int argc, char** argv) {
   CLI::App app{"rotorship-flightsim: UH-60A flight dynamics (GENHEL-style)"};
-  std::string case_path, mode, out_dir, exchange_dir, airwake_database;
+  std::string case_path, mode, out_dir, exchange_dir, airwake_database, restart_file;
   bool no_plot = false;
   app.add_option("case", case_path, "case file (YAML)")->required();
   app.add_option("--mode", mode, "coupling mode (default: the case's coupling.mode)")
@@ -41,6 +46,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plot", no_plot, "skip the PNG");
   app.add_option("--exchange", exchange_dir, "two-way: the exchange directory (default: coupling.exchange_dir, else <out>/exchange)");
   app.add_option("--airwake-database", airwake_database, "one-way: the airwake database (default: coupling.airwake_database)");
+  app.add_option("--restart", restart_file,
+                 "two-way: resume from this checkpoint (<out>/checkpoints/flightsim/step_N.ckpt); the session must "
+                 "name its run as parent_run and its step as restart_step (tools/rotorship run CASE --restart RUN_DIR)");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto schema = fs::flightsim_schema();
@@ -107,6 +115,19 @@ int main(int argc, char** argv) {
     namespace rp = rotorship::protocol;
     std::unique_ptr<rp::Participant> peer;
     fs::ExchangedVelocities exchanged;
+    std::optional<fs::SimCheckpoint> resume;
+    if (!restart_file.empty()) {
+      if (c.mode != "two-way") throw std::runtime_error("--restart resumes two-way runs; this run's mode is " + c.mode);
+      resume = fs::read_sim_checkpoint(restart_file);
+      if (resume->case_hash != cf.content_hash())
+        throw std::runtime_error(restart_file + " was written for a case with hash " + resume->case_hash + ", " +
+                                 case_path + " has hash " + cf.content_hash() + " (another case file, or it changed)");
+      if (resume->state.size() != static_cast<std::size_t>(fs::idx::count))
+        throw std::runtime_error(restart_file + " holds " + std::to_string(resume->state.size()) +
+                                 " states, this aircraft model has " + std::to_string(fs::idx::count));
+      std::printf("two-way: resuming run %s at coupling step %lld (t = %.4f s) from %s\n", resume->run.c_str(),
+                  static_cast<long long>(resume->step), resume->time, restart_file.c_str());
+    }
     if (c.mode == "two-way") {
       const std::filesystem::path dir =
           c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
@@ -117,9 +138,13 @@ int main(int argc, char** argv) {
       po.case_hash = cf.content_hash();
       po.coupling_step = c.step;
       po.shared_group = cf.text("coupling.shared_group");
+      po.restart_step = resume ? resume->step : 0;
       std::printf("two-way: joining the exchange in %s\n", dir.c_str());
       peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
-      peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
+      if (resume && peer->session().parent_run != resume->run)
+        throw std::runtime_error(restart_file + " is a checkpoint of run " + resume->run + ", but the session in " +
+                                 dir.string() + " continues run '" + peer->session().parent_run + "' (parent_run)");
+      if (!resume) peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
     }
 #endif
     const fs::AirVelocityField* flight_field = &wind;
@@ -137,13 +162,58 @@ int main(int argc, char** argv) {
 #endif
     fs::Simulation sim(model, flight_field, trim.state, c.step, c.substeps);
     fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
-    fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
+    long n_first = 0;
+    std::string history_so_far;
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+    // What a checkpoint of step n holds, taken at the top of step n.
+    std::vector<fs::Vec3> velocities_in_use;  // the CFD's answer to step n-1
+    fs::SimCheckpoint boundary;
+    std::size_t boundary_history_bytes = 0;  // hist.text()'s length then
+    const std::filesystem::path checkpoint_dir = std::filesystem::path(out_dir) / "checkpoints" / "flightsim";
+    if (resume) {
+      sim.restore(Eigen::Map<const fs::State>(resume->state.data()), resume->time);
+      pilot.restore_integrators(resume->pilot);
+      velocities_in_use = resume->velocities;
+      if (!velocities_in_use.empty()) {
+        exchanged.set(velocities_in_use);
+        sim.set_field(&exchanged);
+      }
+      history_so_far = resume->history;
+      n_first = resume->step;
+    }
+#endif
+    fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv", history_so_far);
     const long n_steps = std::lround(c.duration / c.step);
     const long every = std::max(1L, std::lround(c.output_interval / c.step));
     fs::StickInputs u = trim.controls;
     const auto wall0 = std::chrono::steady_clock::now();
     auto last_print = wall0;
-    for (long n = 0; n <= n_steps; ++n) {
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+    try {
+#endif
+    for (long n = n_first; n <= n_steps; ++n) {
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+      if (peer) {
+        boundary.run = peer->session().run;
+        boundary.case_hash = cf.content_hash();
+        boundary.step = n;
+        boundary.time = sim.time();
+        boundary.reason = "interval";
+        const fs::State& xb = sim.state();
+        boundary.state.assign(xb.data(), xb.data() + xb.size());
+        boundary.pilot = pilot.integrators();
+        boundary.velocities = velocities_in_use;
+        boundary_history_bytes = hist.text().size();
+        // The interval's steps, and the end of the run (its final state, to compare a resumed run with).
+        if (c.checkpoint_interval > 0 && (n % c.checkpoint_interval == 0 || n == n_steps) &&
+            !(resume && n == n_first)) {
+          boundary.reason = n == n_steps ? "end of run" : "interval";
+          boundary.history = hist.text();
+          fs::write_sim_checkpoint(checkpoint_dir, boundary);
+          boundary.history.clear();
+        }
+      }
+#endif
       const fs::State& x = sim.state();
       if (c.pilot_on)
         u = pilot.controls(sim.time(), sim.position(), sim.velocity_earth(), fs::euler_angles(x),
@@ -156,7 +226,8 @@ int main(int argc, char** argv) {
       sim.step(u);
 #ifdef ROTORSHIP_HAVE_PROTOCOL
       if (peer) {
-        exchanged.set(fs::to_vectors(peer->receive_velocities(n)));
+        velocities_in_use = fs::to_vectors(peer->receive_velocities(n));
+        exchanged.set(velocities_in_use);
         sim.set_field(&exchanged);  // from step 1 on: the CFD's velocities, one step behind (the paper's staggering)
       }
 #endif
@@ -170,6 +241,25 @@ int main(int argc, char** argv) {
       }
     }
     std::fprintf(stderr, "\n");
+#ifdef ROTORSHIP_HAVE_PROTOCOL
+    } catch (const std::exception& e) {
+      // The state of the step under way's start, so that the run resumes at it
+      // if the CFD has the same step; the cause and the step to the CFD.
+      if (!peer) throw;
+      std::string where = "at coupling step " + std::to_string(boundary.step);
+      try {
+        boundary.reason = std::string("stopped: ") + e.what();
+        boundary.history = hist.text().substr(0, boundary_history_bytes);
+        fs::write_sim_checkpoint(checkpoint_dir, boundary, 1 << 30);
+        where += "; its checkpoint " + fs::sim_checkpoint_path(checkpoint_dir, boundary.step).string();
+      } catch (const std::exception& w) {
+        where += std::string("; no checkpoint: ") + w.what();
+      }
+      std::fprintf(stderr, "\nrotorship-flightsim: stopped %s\n", where.c_str());
+      peer->finish(rp::ExitStatus::error, "rotorship-flightsim stopped " + where + ": " + e.what());
+      throw;
+    }
+#endif
     hist.close();
 #ifdef ROTORSHIP_HAVE_PROTOCOL
     if (peer) peer->finish(rp::ExitStatus::ok, "flight simulation finished");

@@ -69,6 +69,7 @@ FlightsimCase read_flightsim_case(const casefile::CaseFile& c) {
   f.duration = c.quantity("coupling.duration");
   f.peer_timeout = c.quantity("coupling.peer_timeout");
   f.startup_timeout = c.quantity("coupling.startup_timeout");
+  f.checkpoint_interval = c.integer("coupling.checkpoint_interval");
   f.exchange_dir = c.text("coupling.exchange_dir");
   f.airwake_database = c.text("coupling.airwake_database");
   f.aircraft_data = c.text("flightsim.aircraft_data");

@@ -2,6 +2,7 @@
 // The flightsim.* section of a case file: declared once here (tools can
 // compose the whole schema), read into a typed struct in one place.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct FlightsimCase {
   double step = 0.01, duration = 0;  ///< s
   double peer_timeout = 120;       ///< s
   double startup_timeout = 600;    ///< s, counted from the program's start
+  std::int64_t checkpoint_interval = 100;  ///< coupling steps between checkpoints (two-way; 0: none)
   std::string exchange_dir, airwake_database;
   std::string aircraft_data;       ///< directory; empty = shipped data
   double gross_mass = 0;           ///< kg

@@ -14,7 +14,10 @@ const char* HistoryWriter::header() {
          "longitudinal_cyclic_in,collective_in,pedals_in,thrust_lbf,inflow_ratio,tail_thrust_lbf";
 }
 
-HistoryWriter::HistoryWriter(std::filesystem::path final_path) : m_final(std::move(final_path)) {
+HistoryWriter::HistoryWriter(std::filesystem::path final_path, const std::string& resume_from)
+    : m_final(std::move(final_path)) {
+  if (!resume_from.empty() && !resume_from.starts_with(std::string(header()) + "\n"))
+    throw std::runtime_error(m_final.string() + ": the history to resume from has another header than this program's");
   std::string tmp_name(1, '.');
   tmp_name += m_final.filename().string();
   tmp_name += '.';
@@ -23,7 +26,8 @@ HistoryWriter::HistoryWriter(std::filesystem::path final_path) : m_final(std::mo
   m_tmp = m_final.parent_path() / tmp_name;
   m_out.open(m_tmp);
   if (!m_out) throw std::runtime_error(m_tmp.string() + ": cannot create the history file");
-  m_out << header() << "\n";
+  m_text = resume_from.empty() ? std::string(header()) + "\n" : resume_from;
+  m_out << m_text;
 }
 
 HistoryWriter::~HistoryWriter() {
@@ -43,6 +47,7 @@ void HistoryWriter::write(double t, const State& x, const StickInputs& u, const 
                 e.x() * un::per_deg, e.y() * un::per_deg, e.z() * un::per_deg, u.lateral_in, u.longitudinal_in,
                 u.collective_in, u.pedal_in, o.thrust / un::lbf, o.mean_inflow, o.tail_thrust / un::lbf);
   m_out << line;
+  m_text += line;
 }
 
 void HistoryWriter::close() {

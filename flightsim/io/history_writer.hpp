@@ -2,9 +2,12 @@
 // history.csv: the quantities of the paper's figures 7-10 and 12-15, in the
 // paper's units. Written to a temporary file in the same directory and
 // renamed over history.csv on close(), so a reader never sees half a file.
+// A resumed two-way run starts from the text its checkpoint holds (text()
+// at the checkpoint's step) and appends to it.
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "flightsim/model/uh60a_model.hpp"
 
@@ -12,16 +15,20 @@ namespace rotorship::flightsim {
 
 class HistoryWriter {
  public:
-  explicit HistoryWriter(std::filesystem::path final_path);
+  /// `resume_from`: the file's text so far (header first); empty: a new file.
+  explicit HistoryWriter(std::filesystem::path final_path, const std::string& resume_from = {});
   ~HistoryWriter();
   void write(double time, const State& x, const StickInputs& u, const ModelOutputs& out);
   /// Flushes and renames into place; throws std::runtime_error on failure.
   void close();
   static const char* header();
+  /// Everything written so far (header and rows).
+  const std::string& text() const { return m_text; }
 
  private:
   std::filesystem::path m_final, m_tmp;
   std::ofstream m_out;
+  std::string m_text;
   bool m_closed = false;
 };
 

@@ -16,6 +16,11 @@ class Simulation {
   const State& state() const { return m_x; }
   double dt() const { return m_dt; }
   void set_field(const AirVelocityField* f) { m_field = f; }
+  /// Resumes from a checkpoint (flightsim/io/sim_checkpoint.hpp): state and clock as they were.
+  void restore(State x, double t) {
+    m_x = std::move(x);
+    m_t = t;
+  }
   /// Diagnostics at the current state for controls u.
   ModelOutputs outputs(const StickInputs& u) const;
   Vec3 position() const { return m_x.segment<3>(idx::position); }

@@ -90,4 +90,17 @@ StickInputs PilotModel::controls(double t, const Vec3& pos, const Vec3& vel, con
   return u;
 }
 
+std::vector<double> PilotModel::integrators() const {
+  return {m_height_integral, m_heading_integral, m_position_integral.x(), m_position_integral.y(),
+          m_position_integral.z()};
+}
+
+void PilotModel::restore_integrators(const std::vector<double>& v) {
+  if (v.size() != 5)
+    throw std::invalid_argument("pilot: " + std::to_string(v.size()) + " integrator states, this pilot model has 5");
+  m_height_integral = v[0];
+  m_heading_integral = v[1];
+  m_position_integral = Vec3(v[2], v[3], v[4]);
+}
+
 }  // namespace rotorship::flightsim

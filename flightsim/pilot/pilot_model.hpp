@@ -91,6 +91,10 @@ class PilotModel {
   StickInputs controls(double t, const Vec3& position, const Vec3& velocity_earth, const Vec3& euler,
                        const Vec3& body_rate, double dt);
   const Trajectory& path() const { return m_path; }
+  /// The integrators' states (height, heading, position x, y, z), for a
+  /// checkpoint (flightsim/io/sim_checkpoint.hpp); restore_integrators takes them back.
+  std::vector<double> integrators() const;
+  void restore_integrators(const std::vector<double>& v);
 
  private:
   PilotGains m_g;
