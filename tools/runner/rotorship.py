@@ -6,7 +6,9 @@ Modes (the paper's three):
   none     rotorship-flightsim alone, Pitt-Peters inflow, steady wind
   one-way  a rotor-free CFD run writes the airwake database (once, cached by
            the case's CFD inputs); the flight simulation flies through it
-  two-way  both programs at once, exchanging loads and velocities each step
+  two-way  both programs at once, exchanging loads and velocities each step;
+           both checkpoint every coupling.checkpoint_interval steps, and
+           `run CASE --restart RUN_DIR` resumes a stopped run (restart.py)
 `study` runs several modes of one case side by side and compares them (study.py).
 """
 import argparse
@@ -24,6 +26,7 @@ import yaml
 
 import slurm
 import progress
+import restart
 
 TOP = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("ROTORSHIP_BUILD_DIR", TOP / "build"))
@@ -70,12 +73,12 @@ def check_case(case_path):
         sys.exit(r.returncode)
 
 
-def run(cmd, log_path, cwd=None, monitor=None):
-    """Runs cmd, its output to log_path and the terminal; with a progress
-    Monitor (progress.py) watching the log, the flight simulation's own
-    progress lines go to the log only."""
+def run(cmd, log_path, cwd=None, monitor=None, append=False):
+    """Runs cmd, its output to log_path (appended to with `append`) and the
+    terminal; with a progress Monitor (progress.py) watching the log, the
+    flight simulation's own progress lines go to the log only."""
     print("rotorship: $ " + " ".join(str(c) for c in cmd), file=sys.stderr)
-    with open(log_path, "w") as log:
+    with open(log_path, "a" if append else "w") as log:
         p = subprocess.Popen([str(c) for c in cmd], cwd=cwd, stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True, bufsize=1)
         for line in p.stdout:
@@ -174,37 +177,53 @@ def coupling_step_seconds(doc):
     return quantity_seconds((doc.get("coupling") or {}).get("step", "0.01 s"), "coupling.step")
 
 
-def run_two_way(case_path, doc, out, args):
+def run_two_way(case_path, doc, out, args, resume=None):
     """Both programs at once through out/exchange, as the launch-script pair
-    would run them on two nodes of a cluster."""
+    would run them on two nodes of a cluster. `resume` (restart.ResumePoint):
+    a new session continuing that run at that step, the old exchange kept as
+    exchange.<run>, the logs and outputs appended to."""
+    exchange = out / "exchange"
+    resume_session = []
+    if resume:
+        kept = restart.set_exchange_aside(out, exchange)
+        restart.remove_stale_temporaries(out)
+        resume_session = ["--parent", resume.run, "--restart-step", str(resume.step)]
+        print(f"rotorship: resuming run {resume.run} at coupling step {resume.step}: {resume.flightsim}, "
+              f"{resume.cfd}" + (f"; its exchange kept as {kept}" if kept else ""), file=sys.stderr)
+        for log in ("cfd.log", "flightsim.log"):
+            with open(out / log, "a") as f:
+                f.write(f"=== rotorship: resumed run {resume.run} at coupling step {resume.step} ===\n")
     if args.slurm:
         sys.exit(slurm.run_two_way(
             case_path, out, args, session=find_program("rotorship-session"), cfd=find_program("rotorship-cfd"),
             flightsim=find_program("rotorship-flightsim"), step_s=coupling_step_seconds(doc),
             mesh_cache=mesh_cache(), job_name=f"rotorship-{out.name}",
             dry_run=os.environ.get("ROTORSHIP_DRY_RUN") == "1",
-            shared_group=str((doc.get("coupling") or {}).get("shared_group") or "")))
-    exchange = out / "exchange"  # made by rotorship-session: 0700 whatever the umask
+            shared_group=str((doc.get("coupling") or {}).get("shared_group") or ""), resume=resume))
+    # exchange: made by rotorship-session, 0700 whatever the umask
     session = find_program("rotorship-session")
     group = (doc.get("coupling") or {}).get("shared_group") or ""
     r = subprocess.run([str(session), "create", "--dir", str(exchange), "--step",
                         repr(coupling_step_seconds(doc)), "--case-file", str(case_path)] +
-                       (["--shared-group", str(group)] if group else []),
+                       (["--shared-group", str(group)] if group else []) + resume_session,
                        capture_output=True, text=True)
     if r.returncode != 0:
         fail(f"could not create the exchange session: {r.stderr.strip()}")
     print(f"rotorship: exchange {exchange}, run {r.stdout.strip()}", file=sys.stderr)
+    restart.record_session(out, r.stdout.strip(), resume.run if resume else "-", resume.step if resume else 0)
     env = dict(os.environ, ROTORSHIP_BUILD_DIR=str(BUILD))
-    with open(out / "cfd.log", "w") as cfd_log:
+    with open(out / "cfd.log", "a" if resume else "w") as cfd_log:
         cfd = subprocess.Popen([str(TOP / "tools" / "launch-cfd"), str(case_path), "--exchange", str(exchange),
                                 "--out", str(out / "cfd"), "--ranks", str(args.ranks),
-                                "--mesh-cache", str(mesh_cache())],
+                                "--mesh-cache", str(mesh_cache())] +
+                               (["--restart", str(resume.cfd)] if resume else []),
                                stdout=cfd_log, stderr=subprocess.STDOUT, env=env)
         duration, trim, _ = coupled_times(doc)
         with progress.Monitor("two-way", duration, cfd_log=out / "cfd.log", spin_up=trim,
                               flightsim_log=out / "flightsim.log") as mon:
-            rc_fs = run([TOP / "tools" / "launch-flightsim", case_path, "--exchange", exchange, "--out", out],
-                        out / "flightsim.log", monitor=mon)
+            rc_fs = run([TOP / "tools" / "launch-flightsim", case_path, "--exchange", exchange, "--out", out] +
+                        (["--restart", resume.flightsim] if resume else []),
+                        out / "flightsim.log", monitor=mon, append=bool(resume))
         if rc_fs != 0:
             # A flight sim that stopped early leaves the CFD waiting (it reports the
             # peer's exit itself within its peer timeout); do not wait that long.
@@ -215,14 +234,38 @@ def run_two_way(case_path, doc, out, args):
     tail = (out / "cfd.log").read_text(errors="replace").splitlines()
     print("rotorship: last lines of the CFD's log:\n  " + "\n  ".join(tail[-6:]), file=sys.stderr)
     if rc_fs != 0 or rc_cfd != 0:
-        fail(f"two-way run failed: flightsim exit {rc_fs}, cfd exit {rc_cfd}; logs in {out}")
+        print(f"rotorship: two-way run failed: flightsim exit {rc_fs}, cfd exit {rc_cfd}; logs in {out}",
+              file=sys.stderr)
+        print_resume_hint(case_path, out, args)
+        sys.exit(1)
+
+
+def print_resume_hint(case_path, out, args):
+    """The one command that resumes a failed two-way run, if both sides have a step."""
+    try:
+        point = restart.find_resume_point(case_path, out)
+    except restart.RestartError as e:
+        print(f"rotorship: it cannot be resumed yet: {e}", file=sys.stderr)
+        return
+    print(f"rotorship: resume it from coupling step {point.step} with:\n  "
+          f"{restart.resume_command(case_path, out, args.ranks)}", file=sys.stderr)
 
 
 def main():
     ap = argparse.ArgumentParser(prog="tools/rotorship", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run a case")
+    r = sub.add_parser("run", help="run a case", formatter_class=argparse.RawDescriptionHelpFormatter,
+                       epilog="""resuming a two-way run:
+  Both programs checkpoint every coupling.checkpoint_interval coupling steps
+  (default 100; RUN_DIR/checkpoints/flightsim/step_N.ckpt, RUN_DIR/cfd/checkpoints/step_N/),
+  and when a run stops on an error or signal. After a failure, a kill, a node
+  loss or the job's time limit:
+    tools/rotorship run CASE.yaml --restart RUN_DIR [--ranks N] [--slurm ...]
+  resumes in RUN_DIR from the latest step both sides have (any rank count),
+  appending to history.csv, cfd/probes.csv and the logs: the result is the
+  uninterrupted run's. A checkpoint of another case file, of another run or a
+  step only one side has is refused, naming what does not match.""")
     r.add_argument("case", type=Path)
     r.add_argument("--mode", choices=["none", "one-way", "two-way"],
                    help="coupling mode (default: the case's coupling.mode)")
@@ -236,6 +279,9 @@ def main():
     r.add_argument("--mpi-launch", default=slurm.DEFAULT_MPI_LAUNCH,
                    help="--slurm: how the batch script starts the CFD's ranks (default '%(default)s'; or 'mpirun')")
     r.add_argument("--wait", action="store_true", help="--slurm: return when the job ends, with its status")
+    r.add_argument("--restart", type=Path, metavar="RUN_DIR",
+                   help="two-way: resume the run in RUN_DIR from the latest coupling step both programs "
+                        "checkpointed (see below)")
     c = sub.add_parser("check", help="validate a case file")
     c.add_argument("case", type=Path)
     sub.add_parser("case-doc", help="print the case-file reference")
@@ -271,15 +317,27 @@ def main():
     if args.slurm and mode != "two-way":
         fail(f"--slurm submits two-way runs; this run's mode is {mode}")
     name = (doc.get("case") or {}).get("name", case_path.stem)
-    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-    out = (args.out or TOP / "runs" / f"{name}-{mode}-{stamp}").resolve()
-    out.mkdir(parents=True, exist_ok=True, mode=0o750)  # not writable by others, whatever the umask
-    shutil.copy(case_path, out / "case.yaml")
+    resume = None
+    if args.restart:
+        if mode != "two-way":
+            fail(f"--restart resumes two-way runs; this run's mode is {mode}")
+        if args.out and args.out.resolve() != args.restart.resolve():
+            fail("--restart RUN_DIR resumes in RUN_DIR: give no other --out")
+        out = args.restart.resolve()
+        try:
+            resume = restart.find_resume_point(case_path, out)
+        except restart.RestartError as e:
+            fail(f"cannot resume: {e}")
+    else:
+        stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+        out = (args.out or TOP / "runs" / f"{name}-{mode}-{stamp}").resolve()
+        out.mkdir(parents=True, exist_ok=True, mode=0o750)  # not writable by others, whatever the umask
+        shutil.copy(case_path, out / "case.yaml")
     print(f"rotorship: case {name}, mode {mode}, output {out}", file=sys.stderr)
     t0 = time.time()
     {"none": lambda: run_none(case_path, doc, out, args),
      "one-way": lambda: run_one_way(case_path, doc, out, args),
-     "two-way": lambda: run_two_way(case_path, doc, out, args)}[mode]()
+     "two-way": lambda: run_two_way(case_path, doc, out, args, resume)}[mode]()
     print(f"rotorship: done in {time.time() - t0:.0f} s; results in {out}", file=sys.stderr)
     for f in sorted(out.glob("*.csv")) + sorted(out.glob("*.png")) + sorted(out.glob("cfd/*.csv")):
         print(f"  {f}")

@@ -56,7 +56,7 @@ def q(words):
 
 
 def batch_script(*, job_name, out, ranks, nodes, session_cmd, cfd_cmd, flightsim_cmd, mpi_launch,
-                 peer_grace_s):
+                 peer_grace_s, append_logs=False, parent_run="-", restart_step=0):
     """The batch script's text. session_cmd, cfd_cmd and flightsim_cmd are
     argument lists (absolute paths); the CFD's line is the MPI launch + cfd_cmd."""
     out = Path(out)
@@ -84,9 +84,11 @@ def batch_script(*, job_name, out, ranks, nodes, session_cmd, cfd_cmd, flightsim
         f"run=$({q(session_cmd)}) || {{ echo 'rotorship: could not create the exchange session'; "
         "echo 'cfd=not-started flightsim=not-started' > exit-status; exit 1; }",
         'echo "rotorship: exchange session $run"',
-        f"{q(launch + cfd_cmd)} > cfd.log 2>&1 &",
+        # The folder's sessions, for tools/rotorship run --restart (restart.py: lineage).
+        f'echo "$run {parent_run} {restart_step}" >> runs.txt',
+        f"{q(launch + cfd_cmd)} {'>>' if append_logs else '>'} cfd.log 2>&1 &",
         "cfd_pid=$!",
-        f"{q(flightsim_cmd)} > flightsim.log 2>&1 &",
+        f"{q(flightsim_cmd)} {'>>' if append_logs else '>'} flightsim.log 2>&1 &",
         "fs_pid=$!",
         # Whichever ends first: a failure leaves exit.<side> (or nothing, if
         # the CFD died meshing), and its peer may wait up to its start-up or
@@ -121,18 +123,24 @@ def submit(script, sbatch_args, wait):
 
 
 def run_two_way(case_path, out, args, *, session, cfd, flightsim, step_s, mesh_cache, job_name, dry_run,
-                shared_group=""):
+                shared_group="", resume=None):
     """Writes OUT/rotorship.sbatch and submits it; prints the job id, the logs
-    and how to follow the run. Returns the exit status for tools/rotorship."""
+    and how to follow the run. Returns the exit status for tools/rotorship.
+    `resume` (restart.ResumePoint): the session continues that run at that
+    step, both programs start from its checkpoints, the logs are appended to."""
     exchange = out / "exchange"
     try:
         script_text = batch_script(
             job_name=job_name, out=out, ranks=args.ranks, nodes=args.nodes,
             session_cmd=[session, "create", "--dir", exchange, "--step", repr(step_s), "--case-file", case_path] +
-                        (["--shared-group", shared_group] if shared_group else []),
-            cfd_cmd=[cfd, case_path, "--exchange", exchange, "--out", out / "cfd", "--mesh-cache", mesh_cache],
-            flightsim_cmd=[flightsim, case_path, "--mode", "two-way", "--exchange", exchange, "--out", out],
-            mpi_launch=args.mpi_launch, peer_grace_s=30)
+                        (["--shared-group", shared_group] if shared_group else []) +
+                        (["--parent", resume.run, "--restart-step", str(resume.step)] if resume else []),
+            cfd_cmd=[cfd, case_path, "--exchange", exchange, "--out", out / "cfd", "--mesh-cache", mesh_cache] +
+                    (["--restart", resume.cfd] if resume else []),
+            flightsim_cmd=[flightsim, case_path, "--mode", "two-way", "--exchange", exchange, "--out", out] +
+                          (["--restart", resume.flightsim] if resume else []),
+            mpi_launch=args.mpi_launch, peer_grace_s=30, append_logs=bool(resume),
+            parent_run=resume.run if resume else "-", restart_step=resume.step if resume else 0)
     except ValueError as e:
         print(f"rotorship: error: {e}", file=sys.stderr)
         return 2

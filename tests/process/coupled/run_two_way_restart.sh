@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Kill and resume a two-way run, with real processes through tools/rotorship:
+# the tiny two-way case for 12 coupling steps, checkpoints every 4
+# (coupling.checkpoint_interval). A reference run goes through uninterrupted
+# on RANKS_REF CFD ranks; a second run on RANKS_FIRST ranks has one side
+# (KILL_SIDE: cfd or flightsim) killed with SIGKILL once the exchange has
+# passed step 5; `tools/rotorship run CASE --restart RUN_DIR --ranks
+# RANKS_RESUME` resumes it. Checks: the killed run fails and prints the one
+# command that resumes; the resumed run starts at a step both sides had (4)
+# and completes; history.csv and cfd/probes.csv equal the reference's row for
+# row (same times: no gap, no repeated row), and the final flight-simulation
+# state and CFD flow equal it to TOLERANCE (relative; 0: bit for bit).
+#   run_two_way_restart.sh SOURCE_DIR BUILD_DIR CASE RANKS_REF RANKS_FIRST RANKS_RESUME KILL_SIDE TOLERANCE
+set -euo pipefail
+top=$1 build=$2 tiny=$3 ranks_ref=$4 ranks_first=$5 ranks_resume=$6 kill_side=$7 tol=$8
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+work=$(mktemp -d /tmp/rotorship-restart.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+case_file=$work/restart.yaml
+sed -e 's/^  duration: 0.05 s$/  duration: 0.12 s/' -e 's/^  peer_timeout: 20 s$/  peer_timeout: 20 s\n  checkpoint_interval: 4/' \
+  "$tiny" >"$case_file"
+grep -q "checkpoint_interval: 4" "$case_file" && grep -q "duration: 0.12 s" "$case_file" \
+  || { echo "FAIL: the tiny two-way case changed: cannot set its duration and checkpoint interval"; exit 1; }
+export ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build
+rs() { "$top/tools/rotorship" "$@"; }
+
+echo "--- 1. reference: uninterrupted, $ranks_ref rank(s)"
+rs run "$case_file" --ranks "$ranks_ref" --out "$work/ref" >"$work/ref.out" 2>&1 || { tail -n 30 "$work/ref.out"; echo "FAIL: the reference run failed"; exit 1; }
+
+echo "--- 2. the same run, $ranks_first rank(s), $kill_side killed with SIGKILL after step 5"
+run_dir=$work/killed
+rs run "$case_file" --ranks "$ranks_first" --out "$run_dir" >"$work/killed.out" 2>&1 &
+runner=$!
+killed=""
+for _ in $(seq 1200); do
+  flag=$run_dir/exchange/flightsim.flag
+  if [ -f "$flag" ] && step=$(sed -n 's/.*step=\([0-9-]*\).*/\1/p' "$flag" 2>/dev/null) && [ -n "$step" ] && [ "$step" -ge 5 ]; then
+    pid=$(sed -n 's/^pid=//p' "$run_dir/exchange/hello.$kill_side")
+    kill -KILL "$pid" && killed="$pid at step $step"
+    break
+  fi
+  kill -0 "$runner" 2>/dev/null || break
+  sleep 0.05
+done
+rc=0
+wait "$runner" || rc=$?
+[ -n "$killed" ] || { tail -n 30 "$work/killed.out"; echo "FAIL: the run ended before step 5 could be reached and killed"; exit 1; }
+echo "killed $kill_side pid $killed; tools/rotorship exit $rc"
+grep -E "stopped|resume|cannot|exit" "$work/killed.out" | grep -v "^rotorship: \\$" | tail -n 6
+[ "$rc" != 0 ] || { echo "FAIL: the killed run exited 0"; exit 1; }
+hint=$(grep -A1 "resume it from coupling step" "$work/killed.out" | tail -n 1 | sed 's/^ *//')
+[[ "$hint" == "tools/rotorship run $case_file --restart $run_dir"* ]] \
+  || { tail -n 20 "$work/killed.out"; echo "FAIL: the runner did not print the command that resumes (got '$hint')"; exit 1; }
+ls "$run_dir/checkpoints/flightsim" "$run_dir/cfd/checkpoints"
+
+echo "--- 3. resumed: tools/rotorship run CASE --restart RUN_DIR --ranks $ranks_resume"
+rs run "$case_file" --restart "$run_dir" --ranks "$ranks_resume" >"$work/resumed.out" 2>&1 \
+  || { tail -n 30 "$work/resumed.out"; echo "FAIL: the resumed run failed"; exit 1; }
+grep "resuming run" "$work/resumed.out" | head -n 3
+grep -q "resuming run [0-9a-f]* at coupling step 4" "$work/resumed.out" \
+  || { echo "FAIL: the run did not resume at step 4 (the latest step both sides had)"; exit 1; }
+grep -q "done: 8 coupling steps" "$run_dir/cfd.log" || { echo "FAIL: the resumed CFD did not do steps 4-11"; exit 1; }
+[ "$(grep -c "resumed run" "$run_dir/cfd.log")" = 1 ] || { echo "FAIL: cfd.log does not say once where it resumed"; exit 1; }
+[ -d "$run_dir/exchange" ] && ls -d "$run_dir"/exchange.* >/dev/null \
+  || { echo "FAIL: no fresh exchange with the old one kept"; exit 1; }
+grep -q "^parent_run=[0-9a-f]\{16\}$" "$run_dir/exchange/session" && grep -q "^restart_step=4$" "$run_dir/exchange/session" \
+  || { cat "$run_dir/exchange/session"; echo "FAIL: the new session does not name its parent run and step 4"; exit 1; }
+
+echo "--- 4. resumed against the reference (tolerance $tol)"
+/usr/bin/python3 "$here/compare_runs.py" "$work/ref" "$run_dir" "$tol"
+echo PASS
