@@ -203,13 +203,8 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     protocol::ParticipantOptions po = protocol::participant_options_from_case(cf);
     po.case_hash = protocol::case_file_hash(o.case_path);
     po.restart_step = resume ? resume->step : 0;
+    if (resume) po.parent_run = resume->run;  // the session must continue the checkpoint's run
     coupled::CfdExchange exchange(comm, o.exchange_dir, po);
-    if (resume && exchange.parent_run() != resume->run) {
-      const std::string why = o.restart_dir + " is a checkpoint of run " + resume->run + ", but the session in " +
-                              o.exchange_dir + " continues run '" + exchange.parent_run() + "' (parent_run)";
-      exchange.finish(protocol::ExitStatus::error, "rotorship-cfd refused the restart: " + why);
-      throw std::runtime_error(why);
-    }
     coupled::TwoWaySettings ts = two_way_settings(cf, setup);
     ts.case_hash = po.case_hash;
     if (resume) {

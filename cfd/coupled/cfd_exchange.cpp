@@ -50,7 +50,6 @@ CfdExchange::CfdExchange(const parallel::Communicator& comm, const std::filesyst
       // Rank 0 alone writes exit.cfd; other ranks must not install handlers.
       m_participant = std::make_unique<protocol::Participant>(protocol::Side::cfd, exchange_dir, options);
       m_run = m_participant->session().run;
-      m_parent = m_participant->session().parent_run;
     } catch (const std::exception& e) {
       error = e.what();
       report_failed_start(exchange_dir, error, options);
@@ -58,7 +57,6 @@ CfdExchange::CfdExchange(const parallel::Communicator& comm, const std::filesyst
   }
   propagate(error);
   m_comm.broadcast(m_run, 0);
-  m_comm.broadcast(m_parent, 0);
 }
 
 CfdExchange::~CfdExchange() = default;

@@ -35,8 +35,6 @@ class CfdExchange {
   void finish(protocol::ExitStatus status, const std::string& reason);
 
   const std::string& run_id() const { return m_run; }
-  /// The session's parent_run: the run this one resumes (empty for a fresh run).
-  const std::string& parent_run() const { return m_parent; }
 
  private:
   protocol::LoadsMessage receive(bool trim, std::int64_t step);
@@ -45,7 +43,7 @@ class CfdExchange {
 
   const parallel::Communicator& m_comm;
   std::unique_ptr<protocol::Participant> m_participant;  ///< rank 0 only
-  std::string m_run, m_parent;
+  std::string m_run;
 };
 
 }  // namespace rotorship::cfd::coupled

@@ -105,6 +105,10 @@ Participant::Participant(Side side, std::filesystem::path exchange_dir, Particip
   if (m_options.restart_step != m_session.restart_step)
     throw ProtocolError(session_path.string() + ": restart step " + std::to_string(m_session.restart_step) + ", but " +
                         me + " restarts from step " + std::to_string(m_options.restart_step));
+  if (!m_options.parent_run.empty() && m_options.parent_run != m_session.parent_run)
+    throw ProtocolError(session_path.string() + ": continues run '" + m_session.parent_run + "', but " + me +
+                        " resumes from a checkpoint of run " + m_options.parent_run +
+                        " (create the session with --parent " + m_options.parent_run + ")");
 
   // 2. Nothing of another run, and no other process of this side in this run.
   for (const std::string& name : protocol_files_in(m_dir)) {

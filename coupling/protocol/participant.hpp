@@ -57,6 +57,9 @@ struct ParticipantOptions {
   double coupling_step = 0.0;
   /// The step this side restarts from (0: fresh run); must equal the session's restart_step.
   std::int64_t restart_step = 0;
+  /// A side resuming from its checkpoint: the run that wrote it; if non-empty,
+  /// must equal the session's parent_run (checked before hello, like restart_step).
+  std::string parent_run;
   /// Write exit.<side> on SIGTERM, SIGINT and SIGHUP before the signal's default action.
   bool handle_signals = true;
   /// Group whose members may write the exchange directory (case key

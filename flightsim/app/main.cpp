@@ -139,11 +139,9 @@ int main(int argc, char** argv) {
       po.coupling_step = c.step;
       po.shared_group = cf.text("coupling.shared_group");
       po.restart_step = resume ? resume->step : 0;
+      if (resume) po.parent_run = resume->run;
       std::printf("two-way: joining the exchange in %s\n", dir.c_str());
       peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
-      if (resume && peer->session().parent_run != resume->run)
-        throw std::runtime_error(restart_file + " is a checkpoint of run " + resume->run + ", but the session in " +
-                                 dir.string() + " continues run '" + peer->session().parent_run + "' (parent_run)");
       if (!resume) peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
     }
 #endif

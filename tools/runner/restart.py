@@ -35,6 +35,7 @@ class ResumePoint:
     step: int
     flightsim: Path  # the .ckpt file
     cfd: Path        # the step directory
+    ignored: list    # later checkpoints not used, each with why
 
 
 def fnv1a64_hex(data: bytes) -> str:
@@ -126,24 +127,38 @@ def find_resume_point(case_path, run_dir):
         raise RestartError(f"{other.path} was written for a case with hash {other.case_hash}, {case_path} has hash "
                            f"{case_hash} (another case file, or it was edited; the run's own copy is "
                            f"{run_dir / 'case.yaml'})")
-    runs = lineage(run_dir)
-    if runs is not None:
-        fs_ok = [c for c in fs_ok if c.run in runs]
-        cfd_ok = [c for c in cfd_ok if c.run in runs]
     by_step_cfd = {c.step: c for c in cfd_ok}
-    same_run = [(f, by_step_cfd[f.step]) for f in fs_ok if f.step in by_step_cfd and by_step_cfd[f.step].run == f.run]
+    pairs = [(f, by_step_cfd[f.step]) for f in fs_ok if f.step in by_step_cfd]
+    runs = lineage(run_dir)
+    same_run = [(f, c) for f, c in pairs if f.run == c.run and (runs is None or f.run in runs)]
     if not same_run:
-        shared = [(f, by_step_cfd[f.step]) for f in fs_ok if f.step in by_step_cfd]
-        if shared:
-            f, c = shared[-1]
+        mixed = [(f, c) for f, c in pairs if f.run != c.run]
+        foreign = [(f, c) for f, c in pairs if f.run == c.run]
+        if mixed:
+            f, c = mixed[-1]
             raise RestartError(f"step {f.step}: the flight simulation's checkpoint {f.path} is of run {f.run}, "
                                f"the CFD's {c.path} of run {c.run}: checkpoints of two different runs")
+        if foreign:
+            f, _ = foreign[-1]
+            raise RestartError(f"step {f.step}, the latest both sides have, is of run {f.run}, not of this folder's "
+                               f"latest run ({', '.join(sorted(runs))}, {run_dir / 'runs.txt'}): another run's "
+                               "checkpoints")
         raise RestartError(f"no step both sides have: the flight simulation has steps "
                            f"{sorted(c.step for c in fs_ok)} ({where_fs}), the CFD "
-                           f"{sorted(c.step for c in cfd_ok)} ({where_cfd})" +
-                           ("" if runs is None else f" (runs of this folder's latest run: {', '.join(sorted(runs))})"))
+                           f"{sorted(c.step for c in cfd_ok)} ({where_cfd})")
     f, c = max(same_run, key=lambda p: p[0].step)
-    return ResumePoint(f.run, f.step, f.path, c.path)
+    ignored = []
+    for k in fs + cfd:
+        if k.step <= f.step:
+            continue
+        if k.case_hash != case_hash:
+            why = f"written for a case with hash {k.case_hash}, not {case_hash}"
+        elif k.run != f.run:
+            why = f"of run {k.run}, not {f.run}"
+        else:
+            why = "the other side has no checkpoint of this step"
+        ignored.append(f"{k.path} (step {k.step}): {why}")
+    return ResumePoint(f.run, f.step, f.path, c.path, ignored)
 
 
 def set_exchange_aside(run_dir, exchange):

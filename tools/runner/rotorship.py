@@ -190,6 +190,8 @@ def run_two_way(case_path, doc, out, args, resume=None):
         resume_session = ["--parent", resume.run, "--restart-step", str(resume.step)]
         print(f"rotorship: resuming run {resume.run} at coupling step {resume.step}: {resume.flightsim}, "
               f"{resume.cfd}" + (f"; its exchange kept as {kept}" if kept else ""), file=sys.stderr)
+        for why in resume.ignored:
+            print(f"rotorship: not used: {why}", file=sys.stderr)
         for log in ("cfd.log", "flightsim.log"):
             with open(out / log, "a") as f:
                 f.write(f"=== rotorship: resumed run {resume.run} at coupling step {resume.step} ===\n")

@@ -80,3 +80,34 @@ if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-sess
   set_tests_properties("coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
                        PROPERTIES TIMEOUT 120 LABELS "process;coupled")
 endif()
+
+# Kill and resume (issue 18): one side killed with SIGKILL after step 5 of 12,
+# resumed by `tools/rotorship run CASE --restart RUN_DIR` from step 4, the
+# latest both sides checkpointed; compared with the uninterrupted run. At the
+# same rank count the resumed run repeats the same arithmetic: bit for bit
+# (tolerance 0). Resumed on 2 ranks from a 1-rank checkpoint, the 2-rank
+# partition sums the rotor sources' weights and the residual's reductions in
+# another order: the last bits differ (measured 1.8e-13 of each variable's
+# largest magnitude in the final flow, 2.5e-14 relative in the flight state,
+# after 8 steps); tolerance 1e-10, far below anything physical and far above
+# round-off.
+if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
+  foreach(variant "1;1;1;cfd;0" "2;2;2;flightsim;0" "1;1;2;cfd;1e-10")
+    list(GET variant 0 ref)
+    list(GET variant 1 first)
+    list(GET variant 2 again)
+    list(GET variant 3 side)
+    list(GET variant 4 tol)
+    set(name "coupled: kill the ${side} (SIGKILL) of a ${first}-rank two-way run and resume on ${again} rank(s): equal to the uninterrupted ${ref}-rank run (tolerance ${tol})")
+    add_test(NAME "${name}"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${ref} ${first} ${again} ${side} ${tol})
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2)
+  endforeach()
+  add_test(NAME "coupled: restart refusals: another case, a step only one side has, two runs, another parent run, a standalone or truncated checkpoint"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart_refusals.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml $<TARGET_FILE:rotorship-cfd>
+                   $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>)
+  set_tests_properties("coupled: restart refusals: another case, a step only one side has, two runs, another parent run, a standalone or truncated checkpoint"
+                       PROPERTIES TIMEOUT 200 LABELS "process;coupled;restart" PROCESSORS 2)
+endif()
