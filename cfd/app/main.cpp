@@ -37,6 +37,7 @@
 #include "coupling/protocol/case_hash.hpp"
 #include "coupling/protocol/case_options.hpp"
 #include "coupling/protocol/output_directory.hpp"
+#include "coupling/protocol/stop_request.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorship;
@@ -45,8 +46,10 @@ using namespace rotorship::cfd;
 namespace {
 
 // Exit codes: 0 done, 1 an error (MPI_Abort), 2 case-file errors, 3 a
-// positivity failure (failure checkpoint written).
+// positivity failure (failure checkpoint written), 4 a two-way run stopped by
+// a signal or its peer's end (the last coupling step's checkpoint written).
 constexpr int k_exit_positivity = 3;
+constexpr int k_exit_stopped = 4;
 
 struct CommandLine {
   std::string case_path, out_dir, restart_dir, cache_dir, exchange_dir;
@@ -204,6 +207,8 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     po.case_hash = protocol::case_file_hash(o.case_path);
     po.restart_step = resume ? resume->step : 0;
     if (resume) po.parent_run = resume->run;  // the session must continue the checkpoint's run
+    // Before the Participant: its exit guard tells the peer at the first signal, then hands it on.
+    protocol::install_stop_request_handlers();
     coupled::CfdExchange exchange(comm, o.exchange_dir, po);
     coupled::TwoWaySettings ts = two_way_settings(cf, setup);
     ts.case_hash = po.case_hash;
@@ -221,7 +226,12 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     coupled::TwoWayRun mode(*solver, sampler, exchange, ts);
     result = app::run_time_loop(*solver, mode, outputs);
   }
-  return result == app::RunResult::completed ? 0 : k_exit_positivity;
+  switch (result) {
+    case app::RunResult::completed: return 0;
+    case app::RunResult::positivity_failure: return k_exit_positivity;
+    case app::RunResult::stopped: return k_exit_stopped;
+  }
+  return 1;
 }
 
 }  // namespace
@@ -243,7 +253,7 @@ int main(int argc, char** argv) {
       rc = 1;
     }
   }
-  if (rc != 0 && rc != 2 && rc != k_exit_positivity) MPI_Abort(MPI_COMM_WORLD, rc);
+  if (rc != 0 && rc != 2 && rc != k_exit_positivity && rc != k_exit_stopped) MPI_Abort(MPI_COMM_WORLD, rc);
   MPI_Finalize();
   return rc;
 }

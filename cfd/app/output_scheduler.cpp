@@ -119,7 +119,9 @@ fs::path OutputScheduler::write_step_checkpoint(io::StepCheckpointInfo stamp) {
   stamp.next_probe = m_t_probe;
   stamp.next_checkpoint = m_t_ckpt;
   stamp.snapshots = m_snapshots;
-  const fs::path dir = io::write_step_checkpoint(m_solver, m_out / "checkpoints", stamp, m_out / "probes.csv");
+  // The interval's keep the newest two; a stop checkpoint removes none (the peer's may be an older step).
+  const fs::path dir = io::write_step_checkpoint(m_solver, m_out / "checkpoints", stamp, m_out / "probes.csv",
+                                                 stamp.reason == "interval" ? 2 : 1 << 30);
   if (m_solver.comm().is_root()) std::printf("checkpoint: coupling step %lld in %s\n", static_cast<long long>(stamp.step), dir.string().c_str());
   return dir;
 }

@@ -6,7 +6,33 @@
 
 namespace rotorship::cfd::app {
 
+namespace {
+
+RunResult stop(flow::EulerSolver& solver, time::RunMode& mode, OutputScheduler& outputs, const std::string& why) {
+  std::string where = "; no checkpoint (not at a coupling step)";
+  try {
+    if (const auto c = mode.stop_checkpoint())
+      where = "; the state of coupling step " + std::to_string(c->step) + " is in " +
+              outputs.write_step_checkpoint(*c).string();
+  } catch (const std::exception& e) {
+    where = std::string("; no checkpoint: ") + e.what();
+  }
+  if (solver.comm().is_root()) std::fprintf(stderr, "rotorship-cfd: stopped: %s%s\n", why.c_str(), where.c_str());
+  mode.fail(why + where);
+  return RunResult::stopped;
+}
+
+}  // namespace
+
 RunResult run_time_loop(flow::EulerSolver& solver, time::RunMode& mode, OutputScheduler& outputs) {
+  try {
+    return run_segments(solver, mode, outputs);
+  } catch (const time::StopRun& e) {
+    return stop(solver, mode, outputs, e.what());
+  }
+}
+
+RunResult run_segments(flow::EulerSolver& solver, time::RunMode& mode, OutputScheduler& outputs) {
   outputs.write_due();
   time::Segment seg;
   flow::StepInfo info;

@@ -12,6 +12,9 @@
 // state) is undone, the state of its start written to
 // <out>/checkpoint_failure, the error printed by rank 0 and handed to the
 // mode's fail() (two-way: the exit file tells the flight simulation why).
+// A time::StopRun from the mode (a stop signal, the peer gone: decided on
+// every rank at once) ends the run with the mode's stop checkpoint, if it has
+// one (two-way: the last coupling step, resumable), and the reason to fail().
 
 #include "cfd/app/output_scheduler.hpp"
 #include "cfd/flow/euler_solver.hpp"
@@ -19,10 +22,12 @@
 
 namespace rotorship::cfd::app {
 
-enum class RunResult { completed, positivity_failure };
+enum class RunResult { completed, positivity_failure, stopped };
 
 /// Collective. Exceptions other than a positivity failure (a peer that is
 /// gone, a probe outside the mesh) propagate to the caller.
 RunResult run_time_loop(flow::EulerSolver& solver, time::RunMode& mode, OutputScheduler& outputs);
+/// The loop itself, without the StopRun path.
+RunResult run_segments(flow::EulerSolver& solver, time::RunMode& mode, OutputScheduler& outputs);
 
 }  // namespace rotorship::cfd::app

@@ -6,6 +6,7 @@
 
 #include "cfd/source/rotor_sources.hpp"
 #include "cfd/time/hms.hpp"
+#include "coupling/protocol/stop_request.hpp"
 
 namespace rotorship::cfd::coupled {
 
@@ -31,18 +32,58 @@ TwoWayRun::TwoWayRun(flow::EulerSolver& solver, const sample::PointSampler& samp
     m_step = settings.restart_step - 1;
     m_t0 = settings.restart_t0;
     m_wall0 = std::chrono::steady_clock::now();
+    m_at_step_boundary = true;
   }
+}
+
+io::StepCheckpointInfo TwoWayRun::stamp(std::int64_t step) const {
+  io::StepCheckpointInfo c;
+  c.run = m_exchange.run_id();
+  c.case_hash = m_settings.case_hash;
+  c.step = step;
+  c.coupled_t0 = m_t0;
+  return c;
 }
 
 std::optional<io::StepCheckpointInfo> TwoWayRun::checkpoint_due() {
   if (m_checkpoint_step < 0) return std::nullopt;
-  io::StepCheckpointInfo c;
-  c.run = m_exchange.run_id();
-  c.case_hash = m_settings.case_hash;
-  c.step = m_checkpoint_step;
-  c.coupled_t0 = m_t0;
+  const io::StepCheckpointInfo c = stamp(m_checkpoint_step);
   m_checkpoint_step = -1;
   return c;
+}
+
+std::optional<io::StepCheckpointInfo> TwoWayRun::stop_checkpoint() {
+  if (m_phase != Phase::coupled) return std::nullopt;  // the trim flow is not a coupling step
+  if (m_at_step_boundary) return [&] {
+      io::StepCheckpointInfo c = stamp(m_step + 1);
+      c.reason = "stopped";
+      return c;
+    }();
+  if (m_step_start.empty()) return std::nullopt;
+  // Mid-step: back to the step's start, where the flight simulation waits.
+  auto u = m_solver.conserved();
+  std::copy(m_step_start.begin(), m_step_start.end(), u.begin());
+  m_solver.set_clock(m_step_start_time, m_step_start_count);
+  io::StepCheckpointInfo c = stamp(m_step);
+  c.reason = "stopped";
+  return c;
+}
+
+void TwoWayRun::check_stop_request() const {
+  const std::int64_t sig = m_solver.comm().max(static_cast<std::int64_t>(protocol::stop_requested()));
+  if (sig == 0) return;
+  const std::string at = m_phase == Phase::coupled ? " at coupling step " + std::to_string(m_at_step_boundary ? m_step + 1 : m_step)
+                                                   : " in the trim flow";
+  throw time::StopRun("terminated by " + std::string(protocol::signal_text(static_cast<int>(sig))) + at);
+}
+
+template <class F>
+auto TwoWayRun::exchange(F&& call, const std::string& what) {
+  try {
+    return call();
+  } catch (const std::exception& e) {  // thrown on every rank (CfdExchange broadcasts rank 0's error)
+    throw time::StopRun(what + ": " + e.what());
+  }
 }
 
 bool TwoWayRun::begin_segment(time::Segment& next) {
@@ -50,7 +91,7 @@ bool TwoWayRun::begin_segment(time::Segment& next) {
   if (m_phase == Phase::start) {
     // 1. Trim: the flight simulation's trim loads, held (swept) for trim_time.
     m_wall0 = std::chrono::steady_clock::now();
-    const protocol::LoadsMessage trim = m_exchange.receive_trim();
+    const protocol::LoadsMessage trim = m_exchange.receive_trim();  // an error here: nothing to checkpoint yet
     source::apply_rotor_states(m_solver.sources(), trim.rotors, m_solver.time());
     if (root)
       std::printf("two-way: trim loads received (%zu rotors); trim flow for %.3f s\n", trim.rotors.size(),
@@ -64,8 +105,16 @@ bool TwoWayRun::begin_segment(time::Segment& next) {
   }
   // 2. The coupled steps, each one segment.
   if (m_step + 1 >= m_settings.steps) return false;
-  ++m_step;
-  const protocol::LoadsMessage loads = m_exchange.receive_loads(m_step);
+  check_stop_request();
+  const std::int64_t k = m_step + 1;
+  const protocol::LoadsMessage loads =
+      exchange([&] { return m_exchange.receive_loads(k); }, "loads of coupling step " + std::to_string(k));
+  m_step = k;
+  m_at_step_boundary = false;
+  const auto u = m_solver.conserved();
+  m_step_start.assign(u.begin(), u.end());
+  m_step_start_time = m_solver.time();
+  m_step_start_count = m_solver.step_count();
   const double t_start = m_t0 + loads.time;
   source::apply_rotor_states(m_solver.sources(), loads.rotors, t_start);
   m_loads_time = loads.time;
@@ -81,6 +130,7 @@ void TwoWayRun::after_step(const flow::StepInfo& info) {
   } else {
     ++m_stats.substeps;
   }
+  check_stop_request();
 }
 
 // The trim flow can be thousands of sub-steps: its progress too.
@@ -100,6 +150,7 @@ void TwoWayRun::end_segment(const flow::StepInfo& last) {
     // The coupled clock: flight-sim time t corresponds to CFD time t0 + t.
     m_t0 = m_solver.time();
     m_phase = Phase::coupled;
+    m_at_step_boundary = true;
     if (m_settings.checkpoint_interval > 0 && m_settings.steps > 0) m_checkpoint_step = 0;
     return;
   }
@@ -109,7 +160,8 @@ void TwoWayRun::end_segment(const flow::StepInfo& last) {
   v.time = m_loads_time + m_settings.coupling_step;
   v.velocity = m_sampler.velocity(m_solver, m_sample_points, sample::PointSampler::Outside::error,
                                   "velocity point requested by the flight simulation at step " + std::to_string(m_step));
-  m_exchange.send_velocities(v);
+  exchange([&] { m_exchange.send_velocities(v); }, "velocities of coupling step " + std::to_string(m_step));
+  m_at_step_boundary = true;
   ++m_stats.coupling_steps;
   coupled_progress(last);
   const std::int64_t next = m_step + 1;
@@ -141,7 +193,8 @@ void TwoWayRun::finish() {
 }
 
 void TwoWayRun::fail(const std::string& error) {
-  m_exchange.finish(protocol::ExitStatus::error, "rotorship-cfd stopped: " + error);
+  m_exchange.finish(protocol::stop_requested() ? protocol::ExitStatus::signal : protocol::ExitStatus::error,
+                    "rotorship-cfd stopped: " + error);
 }
 
 }  // namespace rotorship::cfd::coupled

@@ -16,6 +16,11 @@
 // flow) the time loop writes a step checkpoint (cfd/io/step_checkpoint.hpp);
 // a run resumed from one (`restart_step` >= 0) skips the trim flow and
 // continues the coupled clock where it was.
+// A stop signal (protocol::stop_requested on any rank, checked collectively
+// after every sub-step and between steps) or the peer gone ends the run with
+// time::StopRun; stop_checkpoint() then puts back the flow of the last coupling
+// step (kept at each step's start), the step the flight simulation stops at
+// too, so the two stop checkpoints resume together.
 
 #include <chrono>
 #include <cstdint>
@@ -61,6 +66,7 @@ class TwoWayRun final : public time::RunMode {
   /// exit.cfd status error with `error` as the reason.
   void fail(const std::string& error) override;
   std::optional<io::StepCheckpointInfo> checkpoint_due() override;
+  std::optional<io::StepCheckpointInfo> stop_checkpoint() override;
 
   const TwoWayStats& stats() const { return m_stats; }
 
@@ -68,6 +74,12 @@ class TwoWayRun final : public time::RunMode {
   enum class Phase { start, trim, coupled };
   void trim_progress(const flow::StepInfo& info) const;
   void coupled_progress(const flow::StepInfo& info) const;
+  /// Collective: StopRun if any rank was asked to stop.
+  void check_stop_request() const;
+  /// Runs an exchange call; its error (thrown on every rank) becomes StopRun.
+  template <class F>
+  auto exchange(F&& call, const std::string& what);
+  io::StepCheckpointInfo stamp(std::int64_t step) const;
 
   flow::EulerSolver& m_solver;
   const sample::PointSampler& m_sampler;
@@ -77,6 +89,10 @@ class TwoWayRun final : public time::RunMode {
   Phase m_phase = Phase::start;
   std::int64_t m_step = -1;     ///< the coupling step under way (the last one done between segments)
   std::int64_t m_checkpoint_step = -1;  ///< the step whose checkpoint is due now (-1: none)
+  bool m_at_step_boundary = false;      ///< the flow is that of step m_step + 1's start
+  std::vector<flow::Cons> m_step_start;  ///< the flow at step m_step's start
+  double m_step_start_time = 0.0;
+  std::int64_t m_step_start_count = 0;
   double m_t0 = 0.0;            ///< CFD time of flight-simulation time 0 (after the trim flow)
   double m_trim_begin = 0.0;    ///< s, CFD time the trim flow started
   double m_loads_time = 0.0;    ///< s, flight-simulation time of the current loads

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "cfd/flow/euler_solver.hpp"
@@ -28,6 +29,13 @@ struct Segment {
   SegmentOutputs outputs = SegmentOutputs::at_end;
 };
 
+/// Thrown by a mode on every rank at once (after a collective decision: a
+/// stop signal, the peer gone) to end the run where it stands.
+class StopRun : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class RunMode {
  public:
   virtual ~RunMode() = default;
@@ -42,6 +50,9 @@ class RunMode {
   /// After a segment's outputs: the step checkpoint due now (run, case hash,
   /// step, coupled clock; two-way: every coupling.checkpoint_interval steps), or none.
   virtual std::optional<io::StepCheckpointInfo> checkpoint_due() { return std::nullopt; }
+  /// After a StopRun: puts the solver back at the last coupling step it can
+  /// resume from and names it (two-way), or none. Collective.
+  virtual std::optional<io::StepCheckpointInfo> stop_checkpoint() { return std::nullopt; }
   /// After the final outputs of a completed run: summary line, the peer told.
   virtual void finish() = 0;
   /// The run stopped on `error` (a failure checkpoint is kept): tell whoever

@@ -15,6 +15,7 @@ add_library(rotorship_protocol STATIC
   peer_files.cpp
   process_clock.cpp
   session.cpp
+  stop_request.cpp
   text_record.cpp)
 target_include_directories(rotorship_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorship_protocol PUBLIC Threads::Threads)

@@ -24,6 +24,7 @@
 #include "coupling/protocol/output_directory.hpp"
 #include "coupling/protocol/participant.hpp"
 #include "coupling/protocol/process_clock.hpp"
+#include "coupling/protocol/stop_request.hpp"
 #include "flightsim/io/sim_checkpoint.hpp"
 #endif
 #include <memory>
@@ -141,6 +142,9 @@ int main(int argc, char** argv) {
       po.restart_step = resume ? resume->step : 0;
       if (resume) po.parent_run = resume->run;
       std::printf("two-way: joining the exchange in %s\n", dir.c_str());
+      // A first SIGTERM/SIGINT/SIGHUP stops at the next step with its checkpoint
+      // (installed first: the Participant's exit guard tells the CFD at once, then hands it on).
+      rp::install_stop_request_handlers();
       peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
       if (!resume) peer->send_trim(fs::make_loads_message(model, trim.state, trim.controls, &wind, 0.0, -1, c.step));
     }
@@ -210,6 +214,8 @@ int main(int argc, char** argv) {
           fs::write_sim_checkpoint(checkpoint_dir, boundary);
           boundary.history.clear();
         }
+        if (const int sig = rp::stop_requested())
+          throw std::runtime_error(std::string("terminated by ") + rp::signal_text(sig));
       }
 #endif
       const fs::State& x = sim.state();
@@ -254,7 +260,8 @@ int main(int argc, char** argv) {
         where += std::string("; no checkpoint: ") + w.what();
       }
       std::fprintf(stderr, "\nrotorship-flightsim: stopped %s\n", where.c_str());
-      peer->finish(rp::ExitStatus::error, "rotorship-flightsim stopped " + where + ": " + e.what());
+      peer->finish(rp::stop_requested() ? rp::ExitStatus::signal : rp::ExitStatus::error,
+                   "rotorship-flightsim stopped " + where + ": " + e.what());
       throw;
     }
 #endif

@@ -90,18 +90,22 @@ endif()
 # another order: the last bits differ (measured 1.8e-13 of each variable's
 # largest magnitude in the final flow, 2.5e-14 relative in the flight state,
 # after 8 steps); tolerance 1e-10, far below anything physical and far above
-# round-off.
+# round-off. SIGTERM instead: the signalled side stops at its next safe point,
+# the other with it, both checkpoint the same coupling step (5 or 6) and exit
+# non-zero with the cause and the step in their exit files; the run resumes there.
 if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
-  foreach(variant "1;1;1;cfd;0" "2;2;2;flightsim;0" "1;1;2;cfd;1e-10")
+  foreach(variant "1;1;1;cfd;0;KILL" "2;2;2;flightsim;0;KILL" "1;1;2;cfd;1e-10;KILL" "1;1;1;cfd;0;TERM"
+                  "2;2;2;flightsim;0;TERM")
     list(GET variant 0 ref)
     list(GET variant 1 first)
     list(GET variant 2 again)
     list(GET variant 3 side)
     list(GET variant 4 tol)
-    set(name "coupled: kill the ${side} (SIGKILL) of a ${first}-rank two-way run and resume on ${again} rank(s): equal to the uninterrupted ${ref}-rank run (tolerance ${tol})")
+    list(GET variant 5 sig)
+    set(name "coupled: stop the ${side} (SIG${sig}) of a ${first}-rank two-way run and resume on ${again} rank(s): equal to the uninterrupted ${ref}-rank run (tolerance ${tol})")
     add_test(NAME "${name}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                     ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${ref} ${first} ${again} ${side} ${tol})
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${ref} ${first} ${again} ${side} ${tol} ${sig})
     set_tests_properties("${name}" PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2)
   endforeach()
   add_test(NAME "coupled: restart refusals: another case, a step only one side has, two runs, another parent run, a standalone or truncated checkpoint"

@@ -3,16 +3,19 @@
 # the tiny two-way case for 12 coupling steps, checkpoints every 4
 # (coupling.checkpoint_interval). A reference run goes through uninterrupted
 # on RANKS_REF CFD ranks; a second run on RANKS_FIRST ranks has one side
-# (KILL_SIDE: cfd or flightsim) killed with SIGKILL once the exchange has
-# passed step 5; `tools/rotorship run CASE --restart RUN_DIR --ranks
-# RANKS_RESUME` resumes it. Checks: the killed run fails and prints the one
-# command that resumes; the resumed run starts at a step both sides had (4)
-# and completes; history.csv and cfd/probes.csv equal the reference's row for
-# row (same times: no gap, no repeated row), and the final flight-simulation
-# state and CFD flow equal it to TOLERANCE (relative; 0: bit for bit).
-#   run_two_way_restart.sh SOURCE_DIR BUILD_DIR CASE RANKS_REF RANKS_FIRST RANKS_RESUME KILL_SIDE TOLERANCE
+# (KILL_SIDE: cfd or flightsim) sent SIGNAL (KILL, default, or TERM) once the
+# exchange has passed step 5; `tools/rotorship run CASE --restart RUN_DIR
+# --ranks RANKS_RESUME` resumes it. Checks: the stopped run fails and prints
+# the one command that resumes; after SIGKILL the run resumes at step 4, the
+# latest both sides had checkpointed; after SIGTERM both sides stop at the same
+# later step, each with a checkpoint of it and the cause in its exit file, and
+# the run resumes there; the resumed run completes; history.csv and
+# cfd/probes.csv equal the reference's row for row (same times: no gap, no
+# repeated row), and the final flight-simulation state and CFD flow equal it
+# to TOLERANCE (relative; 0: bit for bit).
+#   run_two_way_restart.sh SOURCE_DIR BUILD_DIR CASE RANKS_REF RANKS_FIRST RANKS_RESUME KILL_SIDE TOLERANCE [SIGNAL]
 set -euo pipefail
-top=$1 build=$2 tiny=$3 ranks_ref=$4 ranks_first=$5 ranks_resume=$6 kill_side=$7 tol=$8
+top=$1 build=$2 tiny=$3 ranks_ref=$4 ranks_first=$5 ranks_resume=$6 kill_side=$7 tol=$8 sig=${9:-KILL}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 work=$(mktemp -d /tmp/rotorship-restart.XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -27,7 +30,7 @@ rs() { "$top/tools/rotorship" "$@"; }
 echo "--- 1. reference: uninterrupted, $ranks_ref rank(s)"
 rs run "$case_file" --ranks "$ranks_ref" --out "$work/ref" >"$work/ref.out" 2>&1 || { tail -n 30 "$work/ref.out"; echo "FAIL: the reference run failed"; exit 1; }
 
-echo "--- 2. the same run, $ranks_first rank(s), $kill_side killed with SIGKILL after step 5"
+echo "--- 2. the same run, $ranks_first rank(s), $kill_side sent SIG$sig after step 5"
 run_dir=$work/killed
 rs run "$case_file" --ranks "$ranks_first" --out "$run_dir" >"$work/killed.out" 2>&1 &
 runner=$!
@@ -36,7 +39,7 @@ for _ in $(seq 1200); do
   flag=$run_dir/exchange/flightsim.flag
   if [ -f "$flag" ] && step=$(sed -n 's/.*step=\([0-9-]*\).*/\1/p' "$flag" 2>/dev/null) && [ -n "$step" ] && [ "$step" -ge 5 ]; then
     pid=$(sed -n 's/^pid=//p' "$run_dir/exchange/hello.$kill_side")
-    kill -KILL "$pid" && killed="$pid at step $step"
+    kill -"$sig" "$pid" && killed="$pid at step $step"
     break
   fi
   kill -0 "$runner" 2>/dev/null || break
@@ -52,19 +55,34 @@ hint=$(grep -A1 "resume it from coupling step" "$work/killed.out" | tail -n 1 | 
 [[ "$hint" == "tools/rotorship run $case_file --restart $run_dir"* ]] \
   || { tail -n 20 "$work/killed.out"; echo "FAIL: the runner did not print the command that resumes (got '$hint')"; exit 1; }
 ls "$run_dir/checkpoints/flightsim" "$run_dir/cfd/checkpoints"
+expect=4
+if [ "$sig" = TERM ]; then
+  # Both stopped at one step, each with its checkpoint, the cause in the exit files.
+  for side in cfd flightsim; do echo "exit.$side: $(grep -E "^(status|step|reason)=" "$run_dir/exchange/exit.$side" | tr '\n' ' ')"; done
+  grep -q "^status=signal" "$run_dir/exchange/exit.$kill_side" && grep -q "^reason=.*terminated by SIGTERM" "$run_dir/exchange/exit.$kill_side" \
+    || { echo "FAIL: exit.$kill_side does not say it was stopped by SIGTERM"; exit 1; }
+  expect=$(sed -n 's/^step=//p' "$run_dir/cfd/checkpoints"/step_*/checkpoint.txt | sort -n | tail -n 1)
+  [ "$expect" -ge 5 ] && [ -f "$run_dir/checkpoints/flightsim/step_$(printf %09d "$expect").ckpt" ] \
+    || { echo "FAIL: the two sides did not both checkpoint the step they stopped at (CFD's latest: $expect)"; exit 1; }
+  grep -q "reason=stopped" "$run_dir/cfd/checkpoints/step_$(printf %09d "$expect")/checkpoint.txt" \
+    || { echo "FAIL: the CFD's checkpoint of step $expect is not its stop checkpoint"; exit 1; }
+  other=$([ "$kill_side" = cfd ] && echo flightsim || echo cfd)
+  grep -q "^reason=.*stopped.*step $expect" "$run_dir/exchange/exit.$other" \
+    || { echo "FAIL: exit.$other does not name the step $expect it stopped at"; exit 1; }
+fi
 
 echo "--- 3. resumed: tools/rotorship run CASE --restart RUN_DIR --ranks $ranks_resume"
 rs run "$case_file" --restart "$run_dir" --ranks "$ranks_resume" >"$work/resumed.out" 2>&1 \
   || { tail -n 30 "$work/resumed.out"; echo "FAIL: the resumed run failed"; exit 1; }
 grep "resuming run" "$work/resumed.out" | head -n 3
-grep -q "resuming run [0-9a-f]* at coupling step 4" "$work/resumed.out" \
-  || { echo "FAIL: the run did not resume at step 4 (the latest step both sides had)"; exit 1; }
-grep -q "done: 8 coupling steps" "$run_dir/cfd.log" || { echo "FAIL: the resumed CFD did not do steps 4-11"; exit 1; }
+grep -q "resuming run [0-9a-f]* at coupling step $expect:" "$work/resumed.out" \
+  || { echo "FAIL: the run did not resume at step $expect (the latest step both sides had)"; exit 1; }
+grep -q "done: $((12 - expect)) coupling steps" "$run_dir/cfd.log" || { echo "FAIL: the resumed CFD did not do steps $expect-11"; exit 1; }
 [ "$(grep -c "resumed run" "$run_dir/cfd.log")" = 1 ] || { echo "FAIL: cfd.log does not say once where it resumed"; exit 1; }
 [ -d "$run_dir/exchange" ] && ls -d "$run_dir"/exchange.* >/dev/null \
   || { echo "FAIL: no fresh exchange with the old one kept"; exit 1; }
-grep -q "^parent_run=[0-9a-f]\{16\}$" "$run_dir/exchange/session" && grep -q "^restart_step=4$" "$run_dir/exchange/session" \
-  || { cat "$run_dir/exchange/session"; echo "FAIL: the new session does not name its parent run and step 4"; exit 1; }
+grep -q "^parent_run=[0-9a-f]\{16\}$" "$run_dir/exchange/session" && grep -q "^restart_step=$expect$" "$run_dir/exchange/session" \
+  || { cat "$run_dir/exchange/session"; echo "FAIL: the new session does not name its parent run and step $expect"; exit 1; }
 
 echo "--- 4. resumed against the reference (tolerance $tol)"
 /usr/bin/python3 "$here/compare_runs.py" "$work/ref" "$run_dir" "$tol"
