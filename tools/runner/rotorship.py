@@ -130,6 +130,24 @@ def airwake_study_dir(case_path, doc, args):
     return None if (doc.get("coupling") or {}).get("airwake_database") else airwake_database_for(case_path, doc, args)
 
 
+def writer_alive(tmp):
+    """Whether the process named in a temporary .<name>.<host>.<pid>.<tid>.tmp runs here."""
+    parts = tmp.name.split(".")
+    try:
+        pid, host = int(parts[-3]), parts[-4]
+    except (IndexError, ValueError):
+        return False
+    if host != os.uname().nodename.split(".")[0] and host != os.uname().nodename:
+        return False
+    try:
+        os.kill(pid, 0)
+        return True
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+
+
 def run_one_way(case_path, doc, out, args):
     """A rotor-free CFD run writes the airwake database once (cached by the
     case's CFD inputs); the flight simulation then flies through it."""
@@ -147,6 +165,15 @@ def run_one_way(case_path, doc, out, args):
         if not (doc.get("cfd") or {}).get("airwake_database"):
             fail(f"{case_path}: one-way mode needs cfd.airwake_database (the lattice to sample) "
                  "or coupling.airwake_database (an existing database)")
+        # A database is written as a temporary and renamed into place when complete
+        # (coupling/airwake/FORMAT.md): one that exists is whole; a killed run's
+        # temporary is never used, only removed.
+        for tmp in db_dir.glob(f".{db_name}.*.tmp"):
+            if writer_alive(tmp):
+                fail(f"{tmp}: another run is writing this database now (its process is alive)")
+            print(f"rotorship: removing {tmp}, the unfinished database of a run that stopped; "
+                  "the database is made afresh", file=sys.stderr)
+            tmp.unlink(missing_ok=True)
         cfd = find_program("rotorship-cfd")
         duration, _, spin_up = coupled_times(doc)
         with progress.Monitor("one-way: rotor-free airwake run", duration, cfd_log=out / "cfd.log",
@@ -155,7 +182,8 @@ def run_one_way(case_path, doc, out, args):
                                                    "--mesh-cache", mesh_cache()],
                      out / "cfd.log", monitor=mon)
         if rc != 0 or not db.exists():
-            fail(f"rotor-free CFD run failed (exit {rc}); log: {out / 'cfd.log'}")
+            fail(f"rotor-free CFD run failed (exit {rc}); no database was written (it is complete or absent); "
+                 f"log: {out / 'cfd.log'}")
     fs = find_program("rotorship-flightsim")
     rc = run([fs, case_path, "--mode", "one-way", "--airwake-database", db, "--out", out],
              out / "flightsim.log")

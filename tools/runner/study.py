@@ -12,7 +12,9 @@ process (its output tee'd to STUDY/M/run.log), so a failed mode cannot take
 the others down. A mode that finished writes STUDY/M/DONE.json atomically
 (case SHA-256, mode, duration, wall time); a re-run of the study reuses every
 mode whose marker matches the case file's current hash, mode and duration,
-and runs the rest afresh, so adding a mode costs only that mode.
+and runs the rest afresh, so adding a mode costs only that mode. A two-way
+mode that stopped (failed, killed, out of time) with checkpoints both programs
+share is resumed from the latest (`run --restart`, restart.py) instead.
 """
 import datetime
 import hashlib
@@ -25,6 +27,7 @@ import time
 from pathlib import Path
 
 import metrics
+import restart
 import study_plots
 
 MODES = ("none", "one-way", "two-way")
@@ -70,13 +73,23 @@ def parse_modes(text):
 def run_mode(runner, case_path, mode, mode_dir, ranks):
     """The child run; returns (exit code, wall s). Its output goes to the
     terminal and to mode_dir/run.log."""
-    if mode_dir.exists():
-        shutil.rmtree(mode_dir)  # a failed or stale attempt: start clean
-    mode_dir.mkdir(parents=True)
-    cmd = [sys.executable, str(runner), "run", str(case_path), "--mode", mode, "--out", str(mode_dir),
-           "--ranks", str(ranks)]
+    point = None
+    if mode == "two-way" and mode_dir.exists():
+        try:
+            point = restart.find_resume_point(case_path, mode_dir)
+        except restart.RestartError as e:
+            print(f"rotorship: study: {mode_dir} cannot be resumed ({e}); running it afresh", file=sys.stderr)
+    if point:
+        print(f"rotorship: study: resuming {mode_dir} from coupling step {point.step}", file=sys.stderr)
+        cmd = [sys.executable, str(runner), "run", str(case_path), "--restart", str(mode_dir), "--ranks", str(ranks)]
+    else:
+        if mode_dir.exists():
+            shutil.rmtree(mode_dir)  # a failed or stale attempt: start clean
+        mode_dir.mkdir(parents=True)
+        cmd = [sys.executable, str(runner), "run", str(case_path), "--mode", mode, "--out", str(mode_dir),
+               "--ranks", str(ranks)]
     t0 = time.time()
-    with open(mode_dir / "run.log", "w") as log:
+    with open(mode_dir / "run.log", "a" if point else "w") as log:
         log.write("$ " + " ".join(cmd) + "\n")
         p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
         for line in p.stdout:
