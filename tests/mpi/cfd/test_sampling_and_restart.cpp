@@ -4,7 +4,11 @@
 //     caller's order, whichever rank owns each point; a point outside the
 //     domain is an error that names it;
 //  2. 10 steps, checkpoint, 10 more, against a fresh solver restarted from
-//     the checkpoint for 10 steps: bit-for-bit equal.
+//     the checkpoint for 10 steps: bit-for-bit equal;
+//  3. another rank count (partition on read): the N-rank checkpoint read by
+//     rank 0 alone holds every cell's value; that serial solver's checkpoint
+//     read back on N ranks, and both stepped 10 more times, agree to 1e-12
+//     relative (in practice exactly: partitioned == serial, test_partitioned).
 #include <mpi.h>
 
 #include <cmath>
@@ -127,6 +131,70 @@ int main(int argc, char** argv) {
       expect(differ == 0 && same_time, "restart bit-for-bit", comm.rank());
       comm.barrier();
       if (comm.is_root()) std::filesystem::remove_all(dir);
+
+      // 3. Another rank count: N ranks -> 1 -> N.
+      const std::filesystem::path dir_n = dir.string() + "_n", dir_1 = dir.string() + "_1";
+      io::write_checkpoint(*a->solver, dir_n);  // a: 20 steps, N ranks
+      // a's state by global cell id, on rank 0.
+      std::vector<double> mine;
+      for (int c = 0; c < a->mesh.n_owned; ++c) {
+        mine.push_back(static_cast<double>(a->mesh.cell_gid[c]));
+        for (int q = 0; q < 5; ++q) mine.push_back(a->solver->conserved()[c][q]);
+      }
+      std::vector<double> all = comm.gather_to_root(mine);  // rank 0: every cell, rank order
+      const std::int64_t cells = a->mesh.global_cells;
+      std::vector<double> by_gid(static_cast<std::size_t>(cells) * 5);
+      for (std::size_t i = 0; i + 6 <= all.size(); i += 6)
+        for (int q = 0; q < 5; ++q) by_gid[static_cast<std::size_t>(all[i]) * 5 + q] = all[i + 1 + q];
+      std::vector<double> serial_after(static_cast<std::size_t>(cells) * 5, 0.0);
+      std::int64_t serial_differ = 0;
+      if (comm.is_root()) {
+        parallel::Communicator self(MPI_COMM_SELF);
+        auto s1 = test::make_problem(
+            tm, sp,
+            [&](const std::string& n) -> std::unique_ptr<bc::BoundaryCondition> {
+              if (n == "z_max") return std::make_unique<bc::SlipWall>(n, sp.gas);
+              return std::make_unique<bc::FarField>(n, sp.gas, 1.2, 1.0e5, wind);
+            },
+            self);
+        io::read_checkpoint(*s1->solver, dir_n);
+        for (int c = 0; c < s1->mesh.n_owned; ++c)
+          for (int q = 0; q < 5; ++q)
+            serial_differ += s1->solver->conserved()[c][q] != by_gid[static_cast<std::size_t>(s1->mesh.cell_gid[c]) * 5 + q];
+        serial_differ += s1->solver->step_count() != 20;
+        io::write_checkpoint(*s1->solver, dir_1);
+        for (int i = 0; i < 10; ++i) s1->solver->step();
+        for (int c = 0; c < s1->mesh.n_owned; ++c)
+          for (int q = 0; q < 5; ++q)
+            serial_after[static_cast<std::size_t>(s1->mesh.cell_gid[c]) * 5 + q] = s1->solver->conserved()[c][q];
+      }
+      comm.barrier();
+      std::int64_t differ_n1 = serial_differ;
+      comm.broadcast(std::span<std::int64_t>(&differ_n1, 1), 0);
+      comm.broadcast(std::span<double>(serial_after), 0);
+      auto d = make();
+      io::read_checkpoint(*d->solver, dir_1);  // one file, N ranks
+      const bool clock = d->solver->step_count() == 20 && d->solver->time() == a->solver->time();
+      for (int i = 0; i < 10; ++i) d->solver->step();
+      double worst = 0.0;
+      for (int c = 0; c < d->mesh.n_owned; ++c)
+        for (int q = 0; q < 5; ++q) {
+          const double x = d->solver->conserved()[c][q];
+          const double y = serial_after[static_cast<std::size_t>(d->mesh.cell_gid[c]) * 5 + q];
+          worst = std::max(worst, std::abs(x - y) / std::max(std::abs(y), 1e-300));
+        }
+      worst = comm.max(worst);
+      if (comm.is_root())
+        std::printf("restart %d -> 1 rank: %lld values differ; 1 -> %d ranks and 10 steps: largest relative "
+                    "difference from the serial run %.3e, clock restored %d\n",
+                    comm.size(), static_cast<long long>(differ_n1), comm.size(), worst, clock);
+      expect(differ_n1 == 0, "an N-rank checkpoint read on 1 rank holds every cell's value", comm.rank());
+      expect(worst <= 1e-12 && comm.min(clock ? 1 : 0) == 1, "a 1-rank checkpoint continued on N ranks", comm.rank());
+      comm.barrier();
+      if (comm.is_root()) {
+        std::filesystem::remove_all(dir_n);
+        std::filesystem::remove_all(dir_1);
+      }
     }
   }
   MPI_Finalize();
