@@ -8,3 +8,9 @@ if(TARGET rotorship_airwake)
     LIBS rotorship_flightsim_io rotorship_airwake
     LABELS unit flightsim)
 endif()
+if(TARGET rotorship_protocol)
+  rotorship_add_catch_test(test_flightsim_checkpoint
+    SOURCES test_sim_checkpoint.cpp
+    LIBS rotorship_flightsim_io
+    LABELS unit flightsim)
+endif()
