@@ -89,11 +89,19 @@ endif()
 # partition sums the rotor sources' weights and the residual's reductions in
 # another order: the last bits differ (measured 1.8e-13 of each variable's
 # largest magnitude in the final flow, 2.5e-14 relative in the flight state,
-# after 8 steps); tolerance 1e-10, far below anything physical and far above
-# round-off. SIGTERM instead: the signalled side stops at its next safe point,
+# after 8 steps; an uninterrupted 2-rank run differs from the 1-rank one by
+# 2.6e-13 and 4.6e-14 after 12): tolerance 1e-10, far below anything physical
+# and far above round-off. The uninterrupted runs are made once (fixture). SIGTERM instead: the signalled side stops at its next safe point,
 # the other with it, both checkpoint the same coupling step (5 or 6) and exit
 # non-zero with the cause and the step in their exit files; the run resumes there.
 if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-session)
+  set(restart_ref ${CMAKE_BINARY_DIR}/restart-reference)
+  add_test(NAME "coupled: the uninterrupted two-way runs the kill-and-resume tests compare with (1 and 2 ranks)"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart.sh reference ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${restart_ref} 1 2)
+  set_tests_properties("coupled: the uninterrupted two-way runs the kill-and-resume tests compare with (1 and 2 ranks)"
+                       PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2
+                                  FIXTURES_SETUP restart_reference)
   foreach(variant "1;1;1;cfd;0;KILL" "2;2;2;flightsim;0;KILL" "1;1;2;cfd;1e-10;KILL" "1;1;1;cfd;0;TERM"
                   "2;2;2;flightsim;0;TERM")
     list(GET variant 0 ref)
@@ -105,8 +113,10 @@ if(TARGET rotorship-cfd AND TARGET rotorship-flightsim AND TARGET rotorship-sess
     set(name "coupled: stop the ${side} (SIG${sig}) of a ${first}-rank two-way run and resume on ${again} rank(s): equal to the uninterrupted ${ref}-rank run (tolerance ${tol})")
     add_test(NAME "${name}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                     ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${ref} ${first} ${again} ${side} ${tol} ${sig})
-    set_tests_properties("${name}" PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2)
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${restart_ref} ${ref} ${first} ${again} ${side}
+                     ${tol} ${sig})
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2
+                                              FIXTURES_REQUIRED restart_reference)
   endforeach()
   add_test(NAME "coupled: restart refusals: another case, a step only one side has, two runs, another parent run, a standalone or truncated checkpoint"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart_refusals.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}

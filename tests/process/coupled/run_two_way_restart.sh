@@ -2,7 +2,9 @@
 # Kill and resume a two-way run, with real processes through tools/rotorship:
 # the tiny two-way case for 12 coupling steps, checkpoints every 4
 # (coupling.checkpoint_interval). A reference run goes through uninterrupted
-# on RANKS_REF CFD ranks; a second run on RANKS_FIRST ranks has one side
+# on RANKS_REF CFD ranks (into REF_ROOT/RANKS_REF, once for every test that
+# shares REF_ROOT: the ctest fixture runs `run_two_way_restart.sh reference`);
+# a second run on RANKS_FIRST ranks has one side
 # (KILL_SIDE: cfd or flightsim) sent SIGNAL (KILL, default, or TERM) once the
 # exchange has passed step 5; `tools/rotorship run CASE --restart RUN_DIR
 # --ranks RANKS_RESUME` resumes it. Checks: the stopped run fails and prints
@@ -13,9 +15,12 @@
 # cfd/probes.csv equal the reference's row for row (same times: no gap, no
 # repeated row), and the final flight-simulation state and CFD flow equal it
 # to TOLERANCE (relative; 0: bit for bit).
-#   run_two_way_restart.sh SOURCE_DIR BUILD_DIR CASE RANKS_REF RANKS_FIRST RANKS_RESUME KILL_SIDE TOLERANCE [SIGNAL]
+#   run_two_way_restart.sh SOURCE_DIR BUILD_DIR CASE REF_ROOT RANKS_REF RANKS_FIRST RANKS_RESUME KILL_SIDE TOLERANCE [SIGNAL]
+#   run_two_way_restart.sh reference SOURCE_DIR BUILD_DIR CASE REF_ROOT RANKS...   (the reference runs alone)
 set -euo pipefail
-top=$1 build=$2 tiny=$3 ranks_ref=$4 ranks_first=$5 ranks_resume=$6 kill_side=$7 tol=$8 sig=${9:-KILL}
+reference_only=0
+if [ "$1" = reference ]; then reference_only=1; shift; fi
+top=$1 build=$2 tiny=$3 ref_root=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 work=$(mktemp -d /tmp/rotorship-restart.XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -27,8 +32,23 @@ grep -q "checkpoint_interval: 4" "$case_file" && grep -q "duration: 0.12 s" "$ca
 export ROTORSHIP_NO_BUILD=1 BUILD_DIR=$build
 rs() { "$top/tools/rotorship" "$@"; }
 
-echo "--- 1. reference: uninterrupted, $ranks_ref rank(s)"
-rs run "$case_file" --ranks "$ranks_ref" --out "$work/ref" >"$work/ref.out" 2>&1 || { tail -n 30 "$work/ref.out"; echo "FAIL: the reference run failed"; exit 1; }
+if [ "$reference_only" = 1 ]; then
+  shift 4
+  for n in "$@"; do
+    echo "--- reference: uninterrupted, $n rank(s), into $ref_root/$n"
+    rm -rf "${ref_root:?}/$n"
+    mkdir -p "$ref_root"
+    rs run "$case_file" --ranks "$n" --out "$ref_root/$n" >"$work/ref.out" 2>&1 \
+      || { tail -n 30 "$work/ref.out"; echo "FAIL: the reference run failed"; exit 1; }
+  done
+  echo PASS
+  exit 0
+fi
+ranks_ref=$5 ranks_first=$6 ranks_resume=$7 kill_side=$8 tol=$9 sig=${10:-KILL}
+ref=$ref_root/$ranks_ref
+[ -f "$ref/history.csv" ] && cmp -s "$ref/case.yaml" "$case_file" \
+  || { echo "FAIL: no reference run of this case in $ref (the fixture: run_two_way_restart.sh reference ...)"; exit 1; }
+echo "--- 1. reference: uninterrupted, $ranks_ref rank(s): $ref"
 
 echo "--- 2. the same run, $ranks_first rank(s), $kill_side sent SIG$sig after step 5"
 run_dir=$work/killed
@@ -85,5 +105,5 @@ grep -q "^parent_run=[0-9a-f]\{16\}$" "$run_dir/exchange/session" && grep -q "^r
   || { cat "$run_dir/exchange/session"; echo "FAIL: the new session does not name its parent run and step $expect"; exit 1; }
 
 echo "--- 4. resumed against the reference (tolerance $tol)"
-/usr/bin/python3 "$here/compare_runs.py" "$work/ref" "$run_dir" "$tol"
+/usr/bin/python3 "$here/compare_runs.py" "$ref" "$run_dir" "$tol"
 echo PASS
