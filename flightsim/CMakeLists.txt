@@ -23,7 +23,7 @@ target_include_directories(rotorship_flightsim_model PUBLIC ${PROJECT_SOURCE_DIR
 target_link_libraries(rotorship_flightsim_model PUBLIC Eigen3::Eigen yaml-cpp rotorship_units rotorship_wind rotorship_resources)
 
 # the case file, the exchange protocol and the airwake database (coupling/)
-add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp io/approach_keys.cpp)
+add_library(rotorship_flightsim_io STATIC io/flightsim_keys.cpp io/approach_keys.cpp io/sim_checkpoint.cpp)
 target_link_libraries(rotorship_flightsim_io PUBLIC rotorship_flightsim_model rotorship_case rotorship_wind_keys rotorship_protocol
                                                     rotorship_airwake)
 

@@ -1,6 +1,6 @@
 // rotorship-cfd: the MPI-parallel Euler solver of the rotor/ship airwake.
 //   mpirun -np N rotorship-cfd CASE.yaml --standalone [--out DIR] [--restart DIR]
-//   mpirun -np N rotorship-cfd CASE.yaml --exchange DIR [--out DIR]
+//   mpirun -np N rotorship-cfd CASE.yaml --exchange DIR [--out DIR] [--restart OUT/checkpoints/step_N]
 // Standalone: rotor-free airwake (or actuator-disk rotors from cfd.rotors[]);
 // two-way: coupled with rotorship-flightsim through the exchange directory.
 // Both run the one time loop of time_loop.hpp, with one outputs scheduler
@@ -27,6 +27,7 @@
 #include "cfd/coupled/two_way_run.hpp"
 #include "cfd/flow/euler_solver.hpp"
 #include "cfd/io/checkpoint.hpp"
+#include "cfd/io/step_checkpoint.hpp"
 #include "cfd/mesh/mesh_cache.hpp"
 #include "cfd/mesh/mesh_check.hpp"
 #include "cfd/parallel/local_mesh.hpp"
@@ -36,6 +37,7 @@
 #include "coupling/protocol/case_hash.hpp"
 #include "coupling/protocol/case_options.hpp"
 #include "coupling/protocol/output_directory.hpp"
+#include "coupling/protocol/stop_request.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorship;
@@ -44,8 +46,10 @@ using namespace rotorship::cfd;
 namespace {
 
 // Exit codes: 0 done, 1 an error (MPI_Abort), 2 case-file errors, 3 a
-// positivity failure (failure checkpoint written).
+// positivity failure (failure checkpoint written), 4 a two-way run stopped by
+// a signal or its peer's end (the last coupling step's checkpoint written).
 constexpr int k_exit_positivity = 3;
+constexpr int k_exit_stopped = 4;
 
 struct CommandLine {
   std::string case_path, out_dir, restart_dir, cache_dir, exchange_dir;
@@ -62,7 +66,10 @@ std::optional<int> parse_command_line(int argc, char** argv, const parallel::Com
   cli.add_option("--exchange", o.exchange_dir,
                  "two-way coupled run with rotorship-flightsim through this exchange directory");
   cli.add_option("--out", o.out_dir, "output directory (default out/<case.name>)");
-  cli.add_option("--restart", o.restart_dir, "checkpoint directory to continue from (same rank count)");
+  cli.add_option("--restart", o.restart_dir,
+                 "checkpoint directory to continue from, on any rank count; two-way: a step checkpoint "
+                 "<out>/checkpoints/step_N, the session naming its run as parent_run and N as restart_step "
+                 "(tools/rotorship run CASE --restart RUN_DIR)");
   cli.add_option("--mesh-cache", o.cache_dir, "mesh cache directory (default <out>/../mesh_cache)");
   cli.add_option("--max-steps", o.max_steps, "stop after this many steps (standalone; tests, benchmarks)");
   cli.add_option("--mesh-threads", o.mesh_threads, "threads for mesh generation on rank 0");
@@ -149,6 +156,7 @@ coupled::TwoWaySettings two_way_settings(const casefile::CaseFile& cf, const app
   ts.steps = std::lround(cf.quantity("coupling.duration") / ts.coupling_step);
   ts.trim_time = cf.quantity("coupling.trim_time");
   ts.progress_every = std::max(1, setup.output.progress_every / 10);
+  ts.checkpoint_interval = cf.integer("coupling.checkpoint_interval");
   return ts;
 }
 
@@ -168,6 +176,18 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   if (comm.is_root()) protocol::make_output_directory(out);  // 0750, a world-writable one refused
   comm.barrier();
 
+  // A two-way run resumes from a step checkpoint of the same case.
+  std::optional<io::StepCheckpointInfo> resume;
+  if (!o.standalone && !o.restart_dir.empty()) {
+    resume = io::read_step_checkpoint_info(o.restart_dir);
+    const std::string hash = protocol::case_file_hash(o.case_path);
+    if (resume->case_hash != hash)
+      throw std::runtime_error(o.restart_dir + " was written for a case with hash " + resume->case_hash + ", " +
+                               o.case_path + " has hash " + hash + " (another case file, or it changed)");
+    if (comm.is_root()) io::restore_probes(o.restart_dir, out / "probes.csv");
+    comm.barrier();
+  }
+
   const auto t_setup = std::chrono::steady_clock::now();
   const flow::FvMesh fvm = load_mesh(cf, setup, o, comm);
   const std::unique_ptr<flow::EulerSolver> solver = make_solver(fvm, comm, cf, setup, registries, o.restart_dir);
@@ -175,6 +195,7 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   // The one-way airwake database is written by a standalone (rotor-free) run.
   app::OutputScheduler outputs(*solver, sampler, setup.output, o.standalone ? setup.airwake : std::nullopt, out,
                                !o.restart_dir.empty());
+  if (resume) outputs.restore_schedule(*resume);
   print_solver_line(*solver, setup, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count());
 
   app::RunResult result;
@@ -184,8 +205,20 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
   } else {
     protocol::ParticipantOptions po = protocol::participant_options_from_case(cf);
     po.case_hash = protocol::case_file_hash(o.case_path);
+    po.restart_step = resume ? resume->step : 0;
+    if (resume) po.parent_run = resume->run;  // the session must continue the checkpoint's run
+    // Before the Participant: its exit guard tells the peer at the first signal, then hands it on.
+    protocol::install_stop_request_handlers();
     coupled::CfdExchange exchange(comm, o.exchange_dir, po);
-    const coupled::TwoWaySettings ts = two_way_settings(cf, setup);
+    coupled::TwoWaySettings ts = two_way_settings(cf, setup);
+    ts.case_hash = po.case_hash;
+    if (resume) {
+      ts.restart_step = resume->step;
+      ts.restart_t0 = resume->coupled_t0;
+      if (comm.is_root())
+        std::printf("two-way: resuming run %s at coupling step %lld (CFD t = %.6f s) from %s\n", resume->run.c_str(),
+                    static_cast<long long>(resume->step), resume->time, o.restart_dir.c_str());
+    }
     if (comm.is_root())
       std::printf("two-way: run %s in %s, %lld coupling steps of %.4f s after %.3f s of trim flow\n",
                   exchange.run_id().c_str(), o.exchange_dir.c_str(), static_cast<long long>(ts.steps),
@@ -193,7 +226,12 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     coupled::TwoWayRun mode(*solver, sampler, exchange, ts);
     result = app::run_time_loop(*solver, mode, outputs);
   }
-  return result == app::RunResult::completed ? 0 : k_exit_positivity;
+  switch (result) {
+    case app::RunResult::completed: return 0;
+    case app::RunResult::positivity_failure: return k_exit_positivity;
+    case app::RunResult::stopped: return k_exit_stopped;
+  }
+  return 1;
 }
 
 }  // namespace
@@ -215,7 +253,7 @@ int main(int argc, char** argv) {
       rc = 1;
     }
   }
-  if (rc != 0 && rc != 2 && rc != k_exit_positivity) MPI_Abort(MPI_COMM_WORLD, rc);
+  if (rc != 0 && rc != 2 && rc != k_exit_positivity && rc != k_exit_stopped) MPI_Abort(MPI_COMM_WORLD, rc);
   MPI_Finalize();
   return rc;
 }

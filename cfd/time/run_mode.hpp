@@ -9,9 +9,12 @@
 //               (cfd/coupled/two_way_run.hpp)
 
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "cfd/flow/euler_solver.hpp"
+#include "cfd/io/step_checkpoint.hpp"
 
 namespace rotorship::cfd::time {
 
@@ -26,6 +29,13 @@ struct Segment {
   SegmentOutputs outputs = SegmentOutputs::at_end;
 };
 
+/// Thrown by a mode on every rank at once (after a collective decision: a
+/// stop signal, the peer gone) to end the run where it stands.
+class StopRun : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class RunMode {
  public:
   virtual ~RunMode() = default;
@@ -37,6 +47,12 @@ class RunMode {
   /// At the segment's end, before its outputs (two-way: samples and sends the
   /// velocities). Collective.
   virtual void end_segment(const flow::StepInfo& last) = 0;
+  /// After a segment's outputs: the step checkpoint due now (run, case hash,
+  /// step, coupled clock; two-way: every coupling.checkpoint_interval steps), or none.
+  virtual std::optional<io::StepCheckpointInfo> checkpoint_due() { return std::nullopt; }
+  /// After a StopRun: puts the solver back at the last coupling step it can
+  /// resume from and names it (two-way), or none. Collective.
+  virtual std::optional<io::StepCheckpointInfo> stop_checkpoint() { return std::nullopt; }
   /// After the final outputs of a completed run: summary line, the peer told.
   virtual void finish() = 0;
   /// The run stopped on `error` (a failure checkpoint is kept): tell whoever

@@ -123,6 +123,10 @@ void Participant::join_session(const Startup& startup) {
   if (m_options.restart_step != m_session.restart_step)
     throw ProtocolError(session_path.string() + ": restart step " + std::to_string(m_session.restart_step) + ", but " +
                         me + " restarts from step " + std::to_string(m_options.restart_step));
+  if (!m_options.parent_run.empty() && m_options.parent_run != m_session.parent_run)
+    throw ProtocolError(session_path.string() + ": continues run '" + m_session.parent_run + "', but " + me +
+                        " resumes from a checkpoint of run " + m_options.parent_run +
+                        " (create the session with --parent " + m_options.parent_run + ")");
 }
 
 // 2. Nothing of another run, and no other process of this side in this run.

@@ -1,6 +1,9 @@
 // rotorship-flightsim CASE.yaml --mode none|one-way|two-way [--out DIR]
 // Trims (Pitt-Peters), prints the trim, writes the linear model, flies the
 // case's trajectory with the pilot model and writes history.csv and a PNG.
+// Two-way: a checkpoint every coupling.checkpoint_interval steps (and when the
+// run stops on an error or a signal) under <out>/checkpoints/flightsim;
+// --restart FILE resumes from one (flightsim/io/sim_checkpoint.hpp).
 
 #include <CLI/CLI.hpp>
 
@@ -11,16 +14,19 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "coupling/protocol/output_directory.hpp"
 #include "coupling/protocol/participant.hpp"
 #include "coupling/protocol/process_clock.hpp"
+#include "coupling/protocol/stop_request.hpp"
 #include "coupling/resources/shared_data.hpp"
 #include "coupling/units/units.hpp"
 #include "flightsim/gust/airwake_field.hpp"
 #include "flightsim/io/flightsim_keys.hpp"
 #include "flightsim/io/history_writer.hpp"
 #include "flightsim/io/loads_message.hpp"
+#include "flightsim/io/sim_checkpoint.hpp"
 #include "flightsim/model/simulation.hpp"
 #include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/trim/trim.hpp"
@@ -73,10 +79,29 @@ fs::TrimResult trim_and_report(const fs::Trimmer& trimmer, const fs::FlightsimCa
   return trim;
 }
 
-/// Two-way: joins the exchange and sends the trim (nullptr in the other modes).
+/// --restart FILE: the checkpoint a two-way run resumes from, checked against this case and aircraft.
+std::optional<fs::SimCheckpoint> read_resume(const std::string& restart_file, const fs::FlightsimCase& c,
+                                             const rotorship::casefile::CaseFile& cf, const fs::Aircraft& aircraft) {
+  if (restart_file.empty()) return std::nullopt;
+  if (c.mode != "two-way") throw std::runtime_error("--restart resumes two-way runs; this run's mode is " + c.mode);
+  fs::SimCheckpoint resume = fs::read_sim_checkpoint(restart_file);
+  if (resume.case_hash != cf.content_hash())
+    throw std::runtime_error(restart_file + " was written for a case with hash " + resume.case_hash + ", " +
+                             cf.path().string() + " has hash " + cf.content_hash() + " (another case file, or it changed)");
+  const int count = aircraft.layout().count();
+  if (resume.state.size() != static_cast<std::size_t>(count))
+    throw std::runtime_error(restart_file + " holds " + std::to_string(resume.state.size()) +
+                             " states, this aircraft model has " + std::to_string(count));
+  std::printf("two-way: resuming run %s at coupling step %lld (t = %.4f s) from %s\n", resume.run.c_str(),
+              static_cast<long long>(resume.step), resume.time, restart_file.c_str());
+  return resume;
+}
+
+/// Two-way: joins the exchange and sends the trim, unless it resumes (nullptr in the other modes).
 std::unique_ptr<rp::Participant> join_exchange(const fs::FlightsimCase& c, const rotorship::casefile::CaseFile& cf,
                                                const std::string& out_dir, const fs::Aircraft& aircraft,
-                                               const fs::TrimResult& trim, const fs::AirVelocityField& wind) {
+                                               const fs::TrimResult& trim, const fs::AirVelocityField& wind,
+                                               const std::optional<fs::SimCheckpoint>& resume) {
   if (c.mode != "two-way") return nullptr;
   const std::filesystem::path dir =
       c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
@@ -87,9 +112,14 @@ std::unique_ptr<rp::Participant> join_exchange(const fs::FlightsimCase& c, const
   po.case_hash = cf.content_hash();
   po.coupling_step = c.step;
   po.shared_group = cf.text("coupling.shared_group");
+  po.restart_step = resume ? resume->step : 0;
+  if (resume) po.parent_run = resume->run;
   std::printf("two-way: joining the exchange in %s\n", dir.c_str());
+  // A first SIGTERM/SIGINT/SIGHUP stops at the next step with its checkpoint
+  // (installed first: the Participant's exit guard tells the CFD at once, then hands it on).
+  rp::install_stop_request_handlers();
   auto peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
-  peer->send_trim(fs::make_loads_message(aircraft, trim.state, trim.controls, &wind, 0.0, -1, c.step));
+  if (!resume) peer->send_trim(fs::make_loads_message(aircraft, trim.state, trim.controls, &wind, 0.0, -1, c.step));
   return peer;
 }
 
@@ -105,20 +135,92 @@ std::unique_ptr<fs::AirwakeField> open_airwake(const fs::FlightsimCase& c, const
   return airwake;
 }
 
-/// Flies the case from the trim: pilot, history, and in two-way the exchange every step.
+/// Two-way checkpoints: what a checkpoint of step n holds is taken at the top
+/// of step n (`at_step`); it is written every checkpoint_interval steps and at
+/// the end, and, when the run stops, the one of the step under way (`on_stop`),
+/// so the run resumes at it if the CFD has the same step.
+class StepCheckpoints {
+ public:
+  StepCheckpoints(const fs::FlightsimCase& c, const std::string& case_hash, const std::string& out_dir,
+                  const std::optional<fs::SimCheckpoint>& resume)
+      : m_interval(c.checkpoint_interval), m_case_hash(case_hash),
+        m_dir(std::filesystem::path(out_dir) / "checkpoints" / "flightsim"),
+        m_resumed_at(resume ? resume->step : -1) {}
+
+  void at_step(long n, long n_steps, const std::string& run, const fs::Simulation& sim, const fs::PilotModel& pilot,
+               const std::vector<fs::Vec3>& velocities_in_use, const fs::HistoryWriter& hist) {
+    m_at = {run, m_case_hash, n, sim.time(), "interval", {}, pilot.integrators(), velocities_in_use, {}};
+    const fs::State& x = sim.state();
+    m_at.state.assign(x.data(), x.data() + x.size());
+    m_history_bytes = hist.text().size();
+    // The interval's steps, and the end of the run (its final state, to compare a resumed run with).
+    if (m_interval > 0 && (n % m_interval == 0 || n == n_steps) && n != m_resumed_at) {
+      m_at.reason = n == n_steps ? "end of run" : "interval";
+      m_at.history = hist.text();
+      fs::write_sim_checkpoint(m_dir, m_at);
+      m_at.history.clear();
+    }
+  }
+
+  /// Writes the checkpoint of the step under way; returns where, for the message.
+  std::string on_stop(const std::string& why, const fs::HistoryWriter& hist) {
+    std::string where = "at coupling step " + std::to_string(m_at.step);
+    try {
+      m_at.reason = "stopped: " + why;
+      m_at.history = hist.text().substr(0, m_history_bytes);
+      fs::write_sim_checkpoint(m_dir, m_at, 1 << 30);
+      where += "; its checkpoint " + fs::sim_checkpoint_path(m_dir, m_at.step).string();
+    } catch (const std::exception& w) {
+      where += std::string("; no checkpoint: ") + w.what();
+    }
+    return where;
+  }
+
+ private:
+  std::int64_t m_interval;
+  std::string m_case_hash;
+  std::filesystem::path m_dir;
+  std::int64_t m_resumed_at;
+  fs::SimCheckpoint m_at;
+  std::size_t m_history_bytes = 0;  // hist.text()'s length at the top of the step
+};
+
+/// Flies the case from the trim (or a checkpoint): pilot, history, and in
+/// two-way the exchange and the checkpoints every step.
 void fly(const fs::FlightsimCase& c, const fs::Aircraft& aircraft, const fs::TrimResult& trim,
          const fs::AirVelocityField& wind, const fs::AirVelocityField* flight_field, rp::Participant* peer,
-         const std::string& out_dir) {
+         const std::string& out_dir, const std::string& case_hash, const std::optional<fs::SimCheckpoint>& resume) {
   fs::ExchangedVelocities exchanged;
   fs::Simulation sim(aircraft, flight_field, trim.state, c.step, c.substeps);
   fs::PilotModel pilot(c.gains, fs::Trajectory(c.waypoints), {trim.controls, trim.roll, trim.pitch});
-  fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv");
+  std::vector<fs::Vec3> velocities_in_use;  // the CFD's answer to step n-1
+  long n_first = 0;
+  if (resume) {
+    fs::State x0(static_cast<Eigen::Index>(resume->state.size()));
+    for (std::size_t i = 0; i < resume->state.size(); ++i) x0[static_cast<Eigen::Index>(i)] = resume->state[i];
+    sim.restore(x0, resume->time);
+    pilot.restore_integrators(resume->pilot);
+    velocities_in_use = resume->velocities;
+    if (!velocities_in_use.empty()) {
+      exchanged.set(velocities_in_use);
+      sim.set_field(&exchanged);
+    }
+    n_first = resume->step;
+  }
+  fs::HistoryWriter hist(std::filesystem::path(out_dir) / "history.csv", resume ? resume->history : std::string());
+  StepCheckpoints checkpoints(c, case_hash, out_dir, resume);
   const long n_steps = std::lround(c.duration / c.step);
   const long every = std::max(1L, std::lround(c.output_interval / c.step));
   fs::StickInputs u = trim.controls;
   const auto wall0 = std::chrono::steady_clock::now();
   auto last_print = wall0;
-  for (long n = 0; n <= n_steps; ++n) {
+  try {
+  for (long n = n_first; n <= n_steps; ++n) {
+    if (peer) {
+      checkpoints.at_step(n, n_steps, peer->session().run, sim, pilot, velocities_in_use, hist);
+      if (const int sig = rp::stop_requested())
+        throw std::runtime_error(std::string("terminated by ") + rp::signal_text(sig));
+    }
     const fs::State& x = sim.state();
     if (c.pilot_on)
       u = pilot.controls(sim.time(), sim.position(), sim.velocity_earth(), fs::euler_angles(x),
@@ -129,17 +231,27 @@ void fly(const fs::FlightsimCase& c, const fs::Aircraft& aircraft, const fs::Tri
       peer->send_loads(fs::make_loads_message(aircraft, x, u, n == 0 ? &wind : &exchanged, sim.time(), n, c.step));
     sim.step(u);
     if (peer) {
-      exchanged.set(fs::to_vectors(peer->receive_velocities(n)));
+      velocities_in_use = fs::to_vectors(peer->receive_velocities(n));
+      exchanged.set(velocities_in_use);
       sim.set_field(&exchanged);  // from step 1 on: the CFD's velocities, one step behind (the paper's staggering)
     }
     const auto now = std::chrono::steady_clock::now();
     if (now - last_print > std::chrono::seconds(1) || n + 1 == n_steps) {
       const double wall = std::chrono::duration<double>(now - wall0).count();
-      const double rate = (n + 1) / std::max(wall, 1e-9);
+      const double rate = (n + 1 - n_first) / std::max(wall, 1e-9);
       std::fprintf(stderr, "\r  t = %7.2f s of %.2f s, %8.0f steps/s, ETA %5.1f s ", sim.time(), c.duration, rate,
                    (n_steps - n - 1) / rate);
       last_print = now;
     }
+  }
+  } catch (const std::exception& e) {
+    // The cause and the step to the CFD, with the checkpoint of the step under way.
+    if (!peer) throw;
+    const std::string where = checkpoints.on_stop(e.what(), hist);
+    std::fprintf(stderr, "\nrotorship-flightsim: stopped %s\n", where.c_str());
+    peer->finish(rp::stop_requested() ? rp::ExitStatus::signal : rp::ExitStatus::error,
+                 "rotorship-flightsim stopped " + where + ": " + e.what());
+    throw;
   }
   std::fprintf(stderr, "\n");
   hist.close();
@@ -158,7 +270,7 @@ void plot(const fs::FlightsimCase& c, const std::string& out_dir) {
 
 int main(int argc, char** argv) {
   CLI::App app{"rotorship-flightsim: UH-60A flight dynamics (GENHEL-style)"};
-  std::string case_path, mode, out_dir, exchange_dir, airwake_database;
+  std::string case_path, mode, out_dir, exchange_dir, airwake_database, restart_file;
   bool no_plot = false;
   app.add_option("case", case_path, "case file (YAML)")->required();
   app.add_option("--mode", mode, "coupling mode (default: the case's coupling.mode)")
@@ -167,6 +279,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plot", no_plot, "skip the PNG");
   app.add_option("--exchange", exchange_dir, "two-way: the exchange directory (default: coupling.exchange_dir, else <out>/exchange)");
   app.add_option("--airwake-database", airwake_database, "one-way: the airwake database (default: coupling.airwake_database)");
+  app.add_option("--restart", restart_file,
+                 "two-way: resume from this checkpoint (<out>/checkpoints/flightsim/step_N.ckpt); the session must "
+                 "name its run as parent_run and its step as restart_step (tools/rotorship run CASE --restart RUN_DIR)");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto schema = fs::flightsim_schema();
@@ -182,10 +297,11 @@ int main(int argc, char** argv) {
     const fs::SteadyWind wind(c.wind);
     const fs::Trimmer trimmer(aircraft, &wind);
     const fs::TrimResult trim = trim_and_report(trimmer, c, out_dir);
-    const std::unique_ptr<rp::Participant> peer = join_exchange(c, cf, out_dir, aircraft, trim, wind);
+    const std::optional<fs::SimCheckpoint> resume = read_resume(restart_file, c, cf, aircraft);
+    const std::unique_ptr<rp::Participant> peer = join_exchange(c, cf, out_dir, aircraft, trim, wind, resume);
     const std::unique_ptr<fs::AirwakeField> airwake = open_airwake(c, cf);
     const fs::AirVelocityField* flight_field = airwake ? static_cast<const fs::AirVelocityField*>(airwake.get()) : &wind;
-    fly(c, aircraft, trim, wind, flight_field, peer.get(), out_dir);
+    fly(c, aircraft, trim, wind, flight_field, peer.get(), out_dir, cf.content_hash(), resume);
     if (peer) peer->finish(rp::ExitStatus::ok, "flight simulation finished");
     std::printf("history: %s\n", (std::filesystem::path(out_dir) / "history.csv").c_str());
     if (!no_plot) plot(c, out_dir);

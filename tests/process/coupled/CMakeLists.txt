@@ -80,3 +80,47 @@ add_test(NAME "coupled: coupling.startup_timeout stops each program alone on its
                  ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
 set_tests_properties("coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
                      PROPERTIES TIMEOUT 120 LABELS "process;coupled")
+
+# Kill and resume: one side killed with SIGKILL after step 5 of 12,
+# resumed by `tools/rotorship run CASE --restart RUN_DIR` from step 4, the
+# latest both sides checkpointed; compared with the uninterrupted run. At the
+# same rank count the resumed run repeats the same arithmetic: bit for bit
+# (tolerance 0). Resumed on 2 ranks from a 1-rank checkpoint, the 2-rank
+# partition sums the rotor sources' weights and the residual's reductions in
+# another order: the last bits differ (measured 1.8e-13 of each variable's
+# largest magnitude in the final flow, 2.5e-14 relative in the flight state,
+# after 8 steps; an uninterrupted 2-rank run differs from the 1-rank one by
+# 2.6e-13 and 4.6e-14 after 12): tolerance 1e-10, far below anything physical
+# and far above round-off. The uninterrupted runs are made once (fixture).
+# SIGTERM instead: the signalled side stops at its next safe point,
+# the other with it, both checkpoint the same coupling step (5 or 6) and exit
+# non-zero with the cause and the step in their exit files; the run resumes there.
+set(restart_ref ${CMAKE_BINARY_DIR}/restart-reference)
+add_test(NAME "coupled: the uninterrupted two-way runs the kill-and-resume tests compare with (1 and 2 ranks)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart.sh reference ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${restart_ref} 1 2)
+set_tests_properties("coupled: the uninterrupted two-way runs the kill-and-resume tests compare with (1 and 2 ranks)"
+                     PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2
+                                FIXTURES_SETUP restart_reference)
+foreach(variant "1;1;1;cfd;0;KILL" "2;2;2;flightsim;0;KILL" "1;1;2;cfd;1e-10;KILL" "1;1;1;cfd;0;TERM"
+                "2;2;2;flightsim;0;TERM")
+  list(GET variant 0 ref)
+  list(GET variant 1 first)
+  list(GET variant 2 again)
+  list(GET variant 3 side)
+  list(GET variant 4 tol)
+  list(GET variant 5 sig)
+  set(name "coupled: stop the ${side} (SIG${sig}) of a ${first}-rank two-way run and resume on ${again} rank(s): equal to the uninterrupted ${ref}-rank run (tolerance ${tol})")
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml ${restart_ref} ${ref} ${first} ${again} ${side}
+                   ${tol} ${sig})
+  set_tests_properties("${name}" PROPERTIES TIMEOUT 300 LABELS "process;coupled;restart" PROCESSORS 2
+                                            FIXTURES_REQUIRED restart_reference)
+endforeach()
+add_test(NAME "coupled: restart refusals: another case, a step only one side has, two runs, another parent run, a standalone or truncated checkpoint"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_restart_refusals.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>)
+set_tests_properties("coupled: restart refusals: another case, a step only one side has, two runs, another parent run, a standalone or truncated checkpoint"
+                     PROPERTIES TIMEOUT 200 LABELS "process;coupled;restart" PROCESSORS 2)

@@ -7,3 +7,7 @@ rotorship_add_catch_test(test_flightsim_airwake
   SOURCES test_airwake_field.cpp
   LIBS rotorship_flightsim_io rotorship_airwake
   LABELS unit flightsim)
+rotorship_add_catch_test(test_flightsim_checkpoint
+  SOURCES test_sim_checkpoint.cpp
+  LIBS rotorship_flightsim_io
+  LABELS unit flightsim)
