@@ -27,6 +27,8 @@ CaseSetup read_case_setup(const casefile::CaseFile& c) {
   s.end_time = c.has("cfd.end_time") ? c.quantity("cfd.end_time") : c.quantity("coupling.duration");
   s.params.second_order = c.integer("cfd.scheme.order") == 2;
   s.params.limiter = c.boolean("cfd.scheme.limiter");
+  s.params.time_integrator = c.text("cfd.scheme.time_integrator") == "ssp-rk4-3" ? time::TimeIntegrator::ssp_rk4_3
+                                                                               : time::TimeIntegrator::ssp_rk3;
   s.params.venkat_k = c.quantity("cfd.scheme.limiter_k");
   s.params.flux.mach_cutoff =
       c.has("cfd.scheme.mach_cutoff") ? c.quantity("cfd.scheme.mach_cutoff") : std::max(0.01, s.wind.speed / a);

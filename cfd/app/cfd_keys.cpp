@@ -25,6 +25,11 @@ void declare_cfd_keys(casefile::Schema& s, const Registries& registries) {
       .positive();
   s.quantity("cfd.end_time", Dimension::time, "simulated time to reach (default: coupling.duration)").positive();
   s.integer("cfd.scheme.order", "spatial order: 1 (first) or 2 (least-squares gradients)").defaults("2").at_least(1).at_most(2);
+  s.choice("cfd.scheme.time_integrator", {"ssp-rk3", "ssp-rk4-3"},
+           "explicit SSP Runge-Kutta (cfd/time/ssp_rk_scheme.hpp): ssp-rk3 (three stages, SSP coefficient 1) or "
+           "ssp-rk4-3 (four stages, third order, SSP coefficient 2: stable to about twice the CFL number, "
+           "2/3 of the work per simulated second)")
+      .defaults("ssp-rk3");
   s.boolean("cfd.scheme.limiter", "Venkatakrishnan limiter of the gradients (switch off for smooth flows)").defaults("true");
   s.quantity("cfd.scheme.limiter_k", Dimension::dimensionless,
              "Venkatakrishnan K: eps^2 = K^3 V_c / L^3 ref^2, L = (domain volume)^(1/3), ref = (rho U^2/a^2, U, rho U^2), "

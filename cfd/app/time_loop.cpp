@@ -1,5 +1,7 @@
 #include "cfd/app/time_loop.hpp"
 
+#include "cfd/app/run_report.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -25,13 +27,14 @@ RunResult run_time_loop(flow::EulerSolver& solver, time::RunMode& mode, OutputSc
         return RunResult::positivity_failure;
       }
       mode.after_step(info);
-      if (seg.outputs == time::SegmentOutputs::after_each_step) outputs.write_due();
+      if (seg.outputs == time::SegmentOutputs::after_each_step) solver.profile().time("outputs", [&] { outputs.write_due(); });
     }
     mode.end_segment(info);
-    if (seg.outputs == time::SegmentOutputs::at_end) outputs.write_due();
+    if (seg.outputs == time::SegmentOutputs::at_end) solver.profile().time("outputs", [&] { outputs.write_due(); });
   }
-  outputs.write_final();
+  solver.profile().time("outputs", [&] { outputs.write_final(); });
   mode.finish();
+  print_run_report(solver);
   return RunResult::completed;
 }
 

@@ -31,12 +31,14 @@ bool TwoWayRun::begin_segment(time::Segment& next) {
   if (m_phase == Phase::start) {
     // 1. Trim: the flight simulation's trim loads, held (swept) for trim_time.
     m_wall0 = std::chrono::steady_clock::now();
-    const protocol::LoadsMessage trim = m_exchange.receive_trim();
+    const protocol::LoadsMessage trim =
+        m_solver.profile().time("exchange: cfd waits for loads", [&] { return m_exchange.receive_trim(); });
     source::apply_rotor_states(m_solver.sources(), trim.rotors, m_solver.time());
     if (root)
       std::printf("two-way: trim loads received (%zu rotors); trim flow for %.3f s\n", trim.rotors.size(),
                   m_settings.trim_time);
     m_phase = Phase::trim;
+    m_solver.profile().set_phase("trim");
     m_trim_begin = m_solver.time();
     m_trim_wall0 = std::chrono::steady_clock::now();
     // The trim flow runs without outputs: they follow the coupled steps.
@@ -46,7 +48,8 @@ bool TwoWayRun::begin_segment(time::Segment& next) {
   // 2. The coupled steps, each one segment.
   if (m_step + 1 >= m_settings.steps) return false;
   ++m_step;
-  const protocol::LoadsMessage loads = m_exchange.receive_loads(m_step);
+  const protocol::LoadsMessage loads =
+      m_solver.profile().time("exchange: cfd waits for loads", [&] { return m_exchange.receive_loads(m_step); });
   const double t_start = m_t0 + loads.time;
   source::apply_rotor_states(m_solver.sources(), loads.rotors, t_start);
   m_loads_time = loads.time;
@@ -81,15 +84,20 @@ void TwoWayRun::end_segment(const flow::StepInfo& last) {
     // The coupled clock: flight-sim time t corresponds to CFD time t0 + t.
     m_t0 = m_solver.time();
     m_phase = Phase::coupled;
+    m_coupled_wall0 = std::chrono::steady_clock::now();
+    m_solver.profile().add("wall", std::chrono::duration<double>(m_coupled_wall0 - m_trim_wall0).count());
+    m_solver.profile().set_phase("coupled");
     return;
   }
-  m_solver.refresh_derived();
   protocol::VelocitiesMessage v;
   v.step = m_step;
   v.time = m_loads_time + m_settings.coupling_step;
-  v.velocity = m_sampler.velocity(m_solver, m_sample_points, sample::PointSampler::Outside::error,
-                                  "velocity point requested by the flight simulation at step " + std::to_string(m_step));
-  m_exchange.send_velocities(v);
+  m_solver.profile().time("sampling for the flight sim", [&] {
+    m_solver.refresh_derived();
+    v.velocity = m_sampler.velocity(m_solver, m_sample_points, sample::PointSampler::Outside::error,
+                                    "velocity point requested by the flight simulation at step " + std::to_string(m_step));
+  });
+  m_solver.profile().time("exchange: cfd sends velocities", [&] { m_exchange.send_velocities(v); });
   ++m_stats.coupling_steps;
   coupled_progress(last);
 }
@@ -109,7 +117,9 @@ void TwoWayRun::coupled_progress(const flow::StepInfo& info) const {
 }
 
 void TwoWayRun::finish() {
-  m_stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall0).count();
+  const auto now = std::chrono::steady_clock::now();
+  m_stats.wall_seconds = std::chrono::duration<double>(now - m_wall0).count();
+  m_solver.profile().add("wall", std::chrono::duration<double>(now - m_coupled_wall0).count());
   m_exchange.finish(protocol::ExitStatus::ok, "completed " + std::to_string(m_stats.coupling_steps) + " coupling steps");
   if (m_solver.comm().is_root())
     std::printf("done: %lld coupling steps, %lld trim + %lld coupled sub-steps, %.1f s wall\n",

@@ -71,7 +71,7 @@ class TwoWayRun final : public time::RunMode {
   double m_trim_begin = 0.0;    ///< s, CFD time the trim flow started
   double m_loads_time = 0.0;    ///< s, flight-simulation time of the current loads
   std::vector<protocol::Vec3> m_sample_points;
-  std::chrono::steady_clock::time_point m_wall0, m_trim_wall0;
+  std::chrono::steady_clock::time_point m_wall0, m_trim_wall0, m_coupled_wall0;
 };
 
 }  // namespace rotorship::cfd::coupled

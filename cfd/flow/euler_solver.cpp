@@ -7,7 +7,8 @@
 #include <sstream>
 #include <utility>
 
-#include "cfd/time/ssp_rk3.hpp"
+#include "cfd/source/rotor_source.hpp"
+#include "cfd/time/ssp_rk_scheme.hpp"
 
 namespace rotorship::cfd::flow {
 namespace {
@@ -286,6 +287,15 @@ void EulerSolver::gather(std::int32_t first, std::int32_t last, Cons* r) {
     const double inv_v = m_inv_volume[c];
     Cons rc;
     for (int q = 0; q < 5; ++q) rc[q] = acc[q] * inv_v;
+    if (m_have_sources) {
+      // Paper eqs. 2-3: S = (0, f, f.u), the stage's force density from apply_sources.
+      const Vec3& f = m_src_force[c];
+      const Vec3& u = m_src_velocity[c];
+      rc[1] += f[0];
+      rc[2] += f[1];
+      rc[3] += f[2];
+      rc[4] += f[0] * u[0] + f[1] * u[1] + f[2] * u[2];
+    }
     if (m_want_speed) {
       // First stage: the cell's CFL-1 step dt_c = 2 V_c / sum_f s_f A_f and
       // the density residual, summed in cell order.
@@ -320,6 +330,11 @@ void EulerSolver::residual(const Cons* u, double t, Cons* r, bool primitive_read
   const bool second = m_params.second_order;
   if (!primitive_ready) compute_primitive(u);
   m.halo.begin(reinterpret_cast<double*>(m_w.data()), 5, k_tag_w);
+  // The sources' force density from this stage's owned-cell state, before the
+  // flux passes, so that the gather adds it and can apply the stage's update.
+  m_have_sources = !m_sources.empty();
+  m_source_stage = Cons{};
+  if (m_have_sources) apply_sources(t);
   boundary_ghosts_first_order(t);
   if (second) gradients(0, m.n_inner_cells, false);
   timed_wait([&] { m.halo.end(); });
@@ -341,11 +356,9 @@ void EulerSolver::residual(const Cons* u, double t, Cons* r, bool primitive_read
   for (std::int32_t b = 0; b < m.n_bfaces; ++b)
     for (int q = 0; q < 5; ++q) out[q] += m_b_flux[b][q];
   m_outflow_stage = out;
-  m_source_stage = Cons{};
-  if (!m_sources.empty()) apply_sources(t, r);
 }
 
-void EulerSolver::apply_sources(double t, Cons* r) {
+void EulerSolver::apply_sources(double t) {
   const std::size_t n = static_cast<std::size_t>(m_mesh.n_owned);
   m_src_velocity.resize(n);
   m_src_force.assign(n, Vec3{0.0, 0.0, 0.0});
@@ -359,20 +372,35 @@ void EulerSolver::apply_sources(double t, Cons* r) {
                         m_src_density,
                         m_src_velocity,
                         [this](std::span<double> v) { m_comm.sum_in_rank_order(v); }};
-  for (auto& s : m_sources) {
-    s->update(t);
-    s->add_force_density(view, m_src_force);
+  if (m_source_timer_names.size() != 2 * m_sources.size()) {
+    m_source_timer_names.clear();
+    for (const auto& s : m_sources) {
+      m_source_timer_names.push_back("source " + s->name() + " forces");
+      m_source_timer_names.push_back("source " + s->name() + " spread");
+    }
   }
-  // Paper eqs. 2-3: S = (0, f, f.u).
+  for (std::size_t k = 0; k < m_sources.size(); ++k) {
+    source::MomentumSource& s = *m_sources[k];
+    // Rotor models in their two parts (add_force_density = compute_forces, then spread), timed apart.
+    if (source::RotorSource* r = s.rotor()) {
+      m_profile.time(m_source_timer_names[2 * k], [&] {
+        r->update(t);
+        r->compute_forces(view);
+      });
+      m_profile.time(m_source_timer_names[2 * k + 1], [&] { r->spread(view, m_src_force); });
+    } else {
+      m_profile.time(m_source_timer_names[2 * k], [&] {
+        s.update(t);
+        s.add_force_density(view, m_src_force);
+      });
+    }
+  }
+  // Paper eqs. 2-3: S = (0, f, f.u), added to the residual by the gather; here its ledger.
   Cons in{};
   for (std::size_t c = 0; c < n; ++c) {
     const Vec3& f = m_src_force[c];
     const Vec3& u = m_src_velocity[c];
     const double work = f[0] * u[0] + f[1] * u[1] + f[2] * u[2];
-    r[c][1] += f[0];
-    r[c][2] += f[1];
-    r[c][3] += f[2];
-    r[c][4] += work;
     const double v = m_mesh.volume[c];
     in[1] += f[0] * v;
     in[2] += f[1] * v;
@@ -383,7 +411,24 @@ void EulerSolver::apply_sources(double t, Cons* r) {
 }
 
 StepInfo EulerSolver::step(double dt_limit) {
-  using time::SspRk3;
+  return m_profile.time("cfd step", [&] { return step_timed(dt_limit); });
+}
+
+std::vector<double> EulerSolver::cell_stable_steps() const {
+  std::vector<double> dt;
+  if (!m_have_speeds) return dt;
+  dt.resize(static_cast<std::size_t>(m_mesh.n_owned));
+  for (std::int32_t c = 0; c < m_mesh.n_owned; ++c) {
+    const auto& code = m_mesh.face_code[c];
+    double lam = 0.0;
+    for (int k = 0; k < 4; ++k) lam += m_face_speed[(code[k] > 0 ? code[k] : -code[k]) - 1];
+    dt[c] = 2.0 * m_mesh.volume[c] / lam;
+  }
+  return dt;
+}
+
+StepInfo EulerSolver::step_timed(double dt_limit) {
+  const time::SspRkScheme& rk = time::ssp_rk_scheme(m_params.time_integrator);
   const std::int32_t n = m_mesh.n_owned;
   // The step's start state moves to m_u0 (no copy); stage 0 reads it there
   // and overwrites all of m_u.
@@ -394,15 +439,14 @@ StepInfo EulerSolver::step(double dt_limit) {
   double dt = m_params.fixed_dt;
   std::int32_t bad = -1;
   Prim wb{};
-  for (int s = 0; s < SspRk3::stages; ++s) {
-    const double ts = m_time + SspRk3::c[s] * dt;
+  for (int s = 0; s < rk.stages; ++s) {
+    const double ts = m_time + rk.c[s] * dt;
     const Cons* u_prev = s == 0 ? m_u0.data() : m_u.data();
-    const double a = SspRk3::a[s], b = SspRk3::b[s];
+    const double a = rk.a[s], b = rk.b[s];
     // Stages after the first know dt: the gather then updates each cell as
-    // soon as its residual is summed, with no pass over m_r. Sources add to
-    // the residual after the gather, so not with them.
-    const bool fused = s > 0 && m_sources.empty();
-    m_update = StageUpdate{fused, s + 1 == SspRk3::stages, a, b, dt, -1, Prim{}};
+    // soon as its residual (sources included) is summed, with no pass over m_r.
+    const bool fused = s > 0;
+    m_update = StageUpdate{fused, s + 1 == rk.stages, a, b, rk.h[s] * dt, -1, Prim{}};
     m_want_speed = s == 0;  // the time step needs the first stage's wave speeds only
     m_dt_local = std::numeric_limits<double>::infinity();
     m_r2_local = 0.0;
@@ -423,25 +467,28 @@ StepInfo EulerSolver::step(double dt_limit) {
       info.dt = dt;
       info.cfl = dt / dt_cfl1;
       info.residual = std::sqrt(total / static_cast<double>(m_mesh.global_cells));
+      m_have_speeds = true;
     }
     // Update, and the next stage's primitives with it (after the last stage:
     // the positivity check, on the same W).
     const Gas g = m_params.gas;
     if (fused) {
-      if (s + 1 < SspRk3::stages) {
+      if (s + 1 < rk.stages) {
         std::swap(m_w, m_w_next);
       } else if (m_update.bad >= 0) {
         bad = m_update.bad;
         wb = m_update.wb;
       }
-    } else if (s + 1 < SspRk3::stages) {
+    } else if (s + 1 < rk.stages) {
+      const double hdt = rk.h[s] * dt;
       for (std::int32_t c = 0; c < n; ++c) {
-        for (int q = 0; q < 5; ++q) m_u[c][q] = a * m_u0[c][q] + b * (u_prev[c][q] + dt * m_r[c][q]);
+        for (int q = 0; q < 5; ++q) m_u[c][q] = a * m_u0[c][q] + b * (u_prev[c][q] + hdt * m_r[c][q]);
         m_w[c] = to_primitive(m_u[c], g);
       }
     } else {
+      const double hdt = rk.h[s] * dt;
       for (std::int32_t c = 0; c < n; ++c) {
-        for (int q = 0; q < 5; ++q) m_u[c][q] = a * m_u0[c][q] + b * (u_prev[c][q] + dt * m_r[c][q]);
+        for (int q = 0; q < 5; ++q) m_u[c][q] = a * m_u0[c][q] + b * (u_prev[c][q] + hdt * m_r[c][q]);
         const Prim w = to_primitive(m_u[c], g);
         if (!(w[0] > 0.0) || !(w[4] > 0.0) || !std::isfinite(w[1] + w[2] + w[3])) [[unlikely]] {
           if (bad < 0) {
@@ -452,8 +499,8 @@ StepInfo EulerSolver::step(double dt_limit) {
       }
     }
     for (int q = 0; q < 5; ++q) {
-      m_outflow[q] += SspRk3::weight[s] * dt * m_outflow_stage[q];
-      m_source[q] += SspRk3::weight[s] * dt * m_source_stage[q];
+      m_outflow[q] += rk.weight[s] * dt * m_outflow_stage[q];
+      m_source[q] += rk.weight[s] * dt * m_source_stage[q];
     }
   }
   m_time += dt;
@@ -466,7 +513,9 @@ template <class F>
 void EulerSolver::timed_wait(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
-  m_wait_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m_wait_s += s;
+  m_profile.add("cfd halo and collective waits", s);
 }
 
 void EulerSolver::check_positivity(std::int32_t bad, const Prim& wb) {

@@ -1,7 +1,8 @@
 #pragma once
 // Cell-centred finite-volume Euler solver on tetrahedra (paper eqs. 1-3,
 // inviscid), second order in space (least-squares gradients of the primitive
-// variables, Venkatakrishnan limiter, switchable), SSP-RK3 in time with a
+// variables, Venkatakrishnan limiter, switchable), SSP Runge-Kutta in time
+// (SSP-RK3 or the four-stage SSP(4,3): cfd/time/ssp_rk_scheme.hpp) with a
 // global time step (fixed, or from a CFL number), AUSM+-up fluxes, momentum
 // sources f (N/m^3) with their work f.u in the energy equation.
 //
@@ -25,6 +26,8 @@
 #include "cfd/flux/ausm_up.hpp"
 #include "cfd/parallel/communicator.hpp"
 #include "cfd/source/momentum_source.hpp"
+#include "cfd/time/ssp_rk_scheme.hpp"
+#include "cfd/time/wall_profile.hpp"
 
 namespace rotorship::cfd::flow {
 
@@ -39,6 +42,7 @@ struct SolverParams {
   double limiter_length = 1.0;  ///< L (m), the length h = V^(1/3) is measured in
   double cfl = 0.8;       ///< used when fixed_dt <= 0
   double fixed_dt = 0.0;  ///< s; > 0 fixes the time step
+  time::TimeIntegrator time_integrator = time::TimeIntegrator::ssp_rk3;  ///< cfd/time/ssp_rk_scheme.hpp
   /// Scales of the variations the limiter sees (rho, u, v, w, p); at low Mach
   /// (rho U^2 / a^2, U, U, U, rho U^2), not the free-stream values.
   Prim reference{1.0, 1.0, 1.0, 1.0, 1.0};
@@ -65,7 +69,7 @@ class EulerSolver {
   void add_source(std::unique_ptr<source::MomentumSource> s) { m_sources.push_back(std::move(s)); }
   std::span<const std::unique_ptr<source::MomentumSource>> sources() const { return m_sources; }
 
-  /// One SSP-RK3 step of dt = min(fixed or CFL step, dt_limit). Collective.
+  /// One Runge-Kutta step of dt = min(fixed or CFL step, dt_limit). Collective.
   /// Throws PositivityError; restore_previous_step() then puts back the
   /// state and clock of the failed step's start.
   StepInfo step(double dt_limit = std::numeric_limits<double>::infinity());
@@ -104,8 +108,22 @@ class EulerSolver {
   /// synchronisation loss from a slower sweep in a parallel benchmark.
   double communication_wait_seconds() const { return m_wait_s; }
 
+  /// The run's wall-time ledger (cfd/time/wall_profile.hpp): step() adds
+  /// "cfd step" (all of it), "cfd halo and collective waits" (as
+  /// communication_wait_seconds) and, per source, "source NAME forces" (update
+  /// and compute_forces) and "source NAME spread"; the time loop and the modes
+  /// add theirs.
+  time::WallProfile& profile() { return m_profile; }
+  const time::WallProfile& profile() const { return m_profile; }
+
+  /// Each owned cell's CFL-1 step dt_c = 2 V_c / sum_f s_f A_f (s) from the
+  /// wave speeds of the last step's first stage (empty before the first step):
+  /// the global step is cfl * min over all ranks.
+  std::vector<double> cell_stable_steps() const;
+
  private:
   /// f(), its wall time added to m_wait_s.
+  StepInfo step_timed(double dt_limit);
   template <class F>
   void timed_wait(F&& f);
   void compute_primitive(const Cons* u);
@@ -119,7 +137,9 @@ class EulerSolver {
   void gather(std::int32_t first, std::int32_t last, Cons* r);
   /// primitive_ready: m_w of the owned cells already holds W(u).
   void residual(const Cons* u, double t, Cons* r, bool primitive_ready);
-  void apply_sources(double t, Cons* r);
+  /// The sources' force density of this stage into m_src_force (the gather
+  /// adds it to the residual) and their ledger into m_source_stage.
+  void apply_sources(double t);
   /// bad: the first owned cell whose state is not admissible (-1: none), wb its state.
   void check_positivity(std::int32_t bad, const Prim& wb);
 
@@ -153,11 +173,15 @@ class EulerSolver {
   StageUpdate m_update;
   double m_dt_local = 0.0, m_r2_local = 0.0;  ///< first stage: min_c dt_c and sum_c (drho/dt)^2
   bool m_want_speed = true;           ///< store s_f A_f (wanted in the first stage, for the time step)
+  bool m_have_speeds = false;
+  bool m_have_sources = false;        ///< this stage's m_src_force is to be added by the gather         ///< m_face_speed holds a first stage's s_f A_f
   std::vector<Vec3> m_src_velocity, m_src_force;
   std::vector<double> m_src_density;
   Cons m_outflow_stage{}, m_outflow{};
   Cons m_source_stage{}, m_source{};
   double m_wait_s = 0.0;
+  time::WallProfile m_profile;
+  std::vector<std::string> m_source_timer_names;  ///< per source: "source NAME forces", "source NAME spread"
   double m_time = 0.0, m_time0 = 0.0;
   std::int64_t m_step = 0, m_step0 = 0;
 };
