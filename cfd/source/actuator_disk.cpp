@@ -1,5 +1,6 @@
 #include "cfd/source/actuator_disk.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -103,12 +104,20 @@ void ActuatorDiskSource::bin_cells(const CellView& cells) {
   std::vector<double>& cell_g = m_cell_g;
   cell_bin.assign(n, -1);
   cell_g.assign(n, 0.0);
+  // Only cells within sqrt(R^2 + (3 eps)^2) of the hub can be loaded (r <= R,
+  // |z| <= 3 eps): found through cubic bins (built once, the mesh does not
+  // move) rather than the frame transform of every cell, and visited in
+  // ascending index order, so the sums below add in the same order as over all cells.
+  const double reach = std::sqrt(R * R + kCutoffWidths * eps * kCutoffWidths * eps) * (1.0 + 1e-9) + 1e-9;
+  if (n > 0 && !m_bins.built_for(cells.centroid, reach)) m_bins.build(cells.centroid, reach);
+  m_bins.within(m_frame.hub(), reach, m_candidates);
+  std::sort(m_candidates.begin(), m_candidates.end());
   // On the first call two more entries carry the disk cells' volume and count
   // (the mesh size there, for the bin-width check below).
   const bool check_bins = !m_checked_bin_width;
   std::vector<double>& sums = m_sums;
   sums.assign(static_cast<std::size_t>(nbins) * 5 + (check_bins ? 2 : 0), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::uint32_t i : m_candidates) {
     const LocalCoordinates l = m_frame.local(cells.centroid[i]);
     if (l.r > R || std::abs(l.z) > kCutoffWidths * eps) continue;
     const int j = std::min(nr - 1, static_cast<int>(l.r / dr_bin));
@@ -277,16 +286,15 @@ void ActuatorDiskSource::move_empty_bin_forces() {
 }
 
 // 5. Spread: f_i = F_b g_i / sum_b(g V) + extra_j g_i / sum_annulus(g V).
-void ActuatorDiskSource::spread(const CellView& cells, std::span<Vec3> force_density) const {
+void ActuatorDiskSource::spread(const CellView&, std::span<Vec3> force_density) const {
   const int npsi = m_params.azimuth_stations;
-  const std::size_t n = cells.centroid.size();
   const std::vector<int>& cell_bin = m_cell_bin;
   const std::vector<double>& cell_g = m_cell_g;
   const std::vector<double>& sums = m_sums;
   const std::vector<double>& annulus = m_annulus_sums;
   const std::vector<Vec3>& bin_force = m_bin_force;
   const std::vector<Vec3>& annulus_extra = m_annulus_extra;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::uint32_t i : m_candidates) {  // the only cells bin_cells can have loaded
     const int b = cell_bin[i];
     if (b < 0) continue;
     const double w_bin = sums[static_cast<std::size_t>(b) * 5];

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cfd/source/cell_bins.hpp"
 #include "cfd/source/momentum_source.hpp"
 #include "cfd/source/rotor_frame.hpp"
 #include "cfd/source/rotor_loads.hpp"
@@ -88,6 +89,8 @@ class ActuatorDiskSource final : public RotorSource {
   std::vector<int> m_cell_bin;
   std::vector<double> m_cell_g, m_sums, m_annulus_sums;
   std::vector<Vec3> m_bin_force, m_annulus_extra;
+  CellBins m_bins;                          ///< this rank's cell centres, bins of the disk's reach
+  std::vector<std::uint32_t> m_candidates;  ///< cells within the reach of the hub, ascending
   bool m_warned_empty = false;
   bool m_checked_bin_width = false;
 };

@@ -60,7 +60,12 @@ void BladeSegmentSource::compute_forces(const CellView& cells) {
   // Per segment: [sum eta V, sum eta V h, number of cells within one kernel radius].
   std::vector<double>& sums = m_sums;
   sums.assign(nseg * 3, 0.0);
-  std::vector<double> k_seg(nseg), cut2(nseg), radius(nseg);
+  std::vector<double>& k_seg = m_k_seg;
+  std::vector<double>& cut2 = m_cut2;
+  std::vector<double>& radius = m_radius;
+  k_seg.resize(nseg);
+  cut2.resize(nseg);
+  radius.resize(nseg);
   for (std::size_t s = 0; s < nseg; ++s) {
     radius[s] = std::max(m_current[s].chord, m_params.kernel_radius);
     k_seg[s] = segment_kernel_k(radius[s]);
@@ -74,9 +79,13 @@ void BladeSegmentSource::compute_forces(const CellView& cells) {
   for (std::size_t s = 0; s < nseg; ++s) largest_cut = std::max(largest_cut, std::sqrt(cut2[s]));
   // No segments (a rotor-free run of a two-way case, or before the first
   // loads arrive): nothing to bin, and no cut-off to bin by.
-  if (n > 0 && largest_cut > 0.0 && !m_bins.built_for(cells.centroid, largest_cut))
+  if (n > 0 && largest_cut > 0.0 && !m_bins.built_for(cells.centroid, largest_cut)) {
     m_bins.build(cells.centroid, largest_cut);
-  std::vector<std::uint32_t> found;
+    // Each cell's size V^(1/3) for the coarse-mesh check, with the bins (the mesh does not move).
+    m_cell_size.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_cell_size[i] = std::cbrt(cells.volume[i]);
+  }
+  std::vector<std::uint32_t>& found = m_found;
   std::vector<std::vector<std::pair<std::uint32_t, double>>>& weights = m_weights;
   weights.resize(nseg);
   auto accumulate = [&](std::size_t s, std::vector<double>& into) {
@@ -94,7 +103,7 @@ void BladeSegmentSource::compute_forces(const CellView& cells) {
       const double ev = eta * cells.volume[i];
       w.emplace_back(i, eta);
       out[0] += ev;
-      out[1] += ev * std::cbrt(cells.volume[i]);
+      out[1] += ev * m_cell_size[i];
       if (d2 <= c2) out[2] += 1.0;
     }
   };

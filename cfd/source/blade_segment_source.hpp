@@ -60,6 +60,9 @@ class BladeSegmentSource final : public RotorSource {
   // one kernel radius] over all ranks, and (cell, eta) of this rank's cells.
   std::vector<double> m_sums;
   std::vector<std::vector<std::pair<std::uint32_t, double>>> m_weights;  ///< this rank's cell centres, binned by the largest cut-off
+  std::vector<double> m_cell_size;  ///< V^(1/3) of this rank's cells, made with the bins
+  std::vector<double> m_k_seg, m_cut2, m_radius;  ///< per segment: kernel k, squared cut-off, kernel radius
+  std::vector<std::uint32_t> m_found;             ///< scratch: the cells within one segment's cut-off
 };
 
 class RotorSourceRegistry;
