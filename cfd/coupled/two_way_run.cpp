@@ -32,6 +32,8 @@ TwoWayRun::TwoWayRun(flow::EulerSolver& solver, const sample::PointSampler& samp
     m_step = settings.restart_step - 1;
     m_t0 = settings.restart_t0;
     m_wall0 = std::chrono::steady_clock::now();
+    m_coupled_wall0 = m_wall0;
+    m_solver.profile().set_phase("coupled");
     m_at_step_boundary = true;
   }
 }
@@ -91,12 +93,14 @@ bool TwoWayRun::begin_segment(time::Segment& next) {
   if (m_phase == Phase::start) {
     // 1. Trim: the flight simulation's trim loads, held (swept) for trim_time.
     m_wall0 = std::chrono::steady_clock::now();
-    const protocol::LoadsMessage trim = m_exchange.receive_trim();  // an error here: nothing to checkpoint yet
+    const protocol::LoadsMessage trim =  // an error here: nothing to checkpoint yet
+        m_solver.profile().time("exchange: cfd waits for loads", [&] { return m_exchange.receive_trim(); });
     source::apply_rotor_states(m_solver.sources(), trim.rotors, m_solver.time());
     if (root)
       std::printf("two-way: trim loads received (%zu rotors); trim flow for %.3f s\n", trim.rotors.size(),
                   m_settings.trim_time);
     m_phase = Phase::trim;
+    m_solver.profile().set_phase("trim");
     m_trim_begin = m_solver.time();
     m_trim_wall0 = std::chrono::steady_clock::now();
     // The trim flow runs without outputs: they follow the coupled steps.
@@ -108,7 +112,8 @@ bool TwoWayRun::begin_segment(time::Segment& next) {
   check_stop_request();
   const std::int64_t k = m_step + 1;
   const protocol::LoadsMessage loads =
-      exchange([&] { return m_exchange.receive_loads(k); }, "loads of coupling step " + std::to_string(k));
+      exchange([&] { return m_solver.profile().time("exchange: cfd waits for loads", [&] { return m_exchange.receive_loads(k); }); },
+               "loads of coupling step " + std::to_string(k));
   m_step = k;
   m_at_step_boundary = false;
   const auto u = m_solver.conserved();
@@ -152,15 +157,22 @@ void TwoWayRun::end_segment(const flow::StepInfo& last) {
     m_phase = Phase::coupled;
     m_at_step_boundary = true;
     if (m_settings.checkpoint_interval > 0 && m_settings.steps > 0) m_checkpoint_step = 0;
+    m_coupled_wall0 = std::chrono::steady_clock::now();
+    m_solver.profile().add("wall", std::chrono::duration<double>(m_coupled_wall0 - m_trim_wall0).count());
+    m_solver.profile().set_phase("coupled");
     return;
   }
-  m_solver.refresh_derived();
   protocol::VelocitiesMessage v;
   v.step = m_step;
   v.time = m_loads_time + m_settings.coupling_step;
-  v.velocity = m_sampler.velocity(m_solver, m_sample_points, sample::PointSampler::Outside::error,
-                                  "velocity point requested by the flight simulation at step " + std::to_string(m_step));
-  exchange([&] { m_exchange.send_velocities(v); }, "velocities of coupling step " + std::to_string(m_step));
+  m_solver.profile().time("sampling for the flight sim", [&] {
+    m_solver.refresh_derived();
+    v.velocity = m_sampler.velocity(m_solver, m_sample_points, sample::PointSampler::Outside::error,
+                                    "velocity point requested by the flight simulation at step " + std::to_string(m_step));
+  });
+  m_solver.profile().time("exchange: cfd sends velocities", [&] {
+    exchange([&] { m_exchange.send_velocities(v); }, "velocities of coupling step " + std::to_string(m_step));
+  });
   m_at_step_boundary = true;
   ++m_stats.coupling_steps;
   coupled_progress(last);
@@ -184,7 +196,9 @@ void TwoWayRun::coupled_progress(const flow::StepInfo& info) const {
 }
 
 void TwoWayRun::finish() {
-  m_stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall0).count();
+  const auto now = std::chrono::steady_clock::now();
+  m_stats.wall_seconds = std::chrono::duration<double>(now - m_wall0).count();
+  m_solver.profile().add("wall", std::chrono::duration<double>(now - m_coupled_wall0).count());
   m_exchange.finish(protocol::ExitStatus::ok, "completed " + std::to_string(m_stats.coupling_steps) + " coupling steps");
   if (m_solver.comm().is_root())
     std::printf("done: %lld coupling steps, %lld trim + %lld coupled sub-steps, %.1f s wall\n",
