@@ -22,7 +22,7 @@ wind:
 coupling:
   mode: two-way
   step: 0.01 s
-  duration: 5 s            # the paper flies 20 s; 5 s took 410 s of wall time on 2 cores here
+  duration: 5 s            # the paper flies 20 s; 5 s two-way took 336 s of wall time on 2 idle cores
   trim_time: 2 s           # CFD time with the trim loads: the rotor wake reaches the ground and the hangar's flow settles
   peer_timeout: 300 s
 cfd:
