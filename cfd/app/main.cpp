@@ -36,6 +36,7 @@
 #include "coupling/case/case_file.hpp"
 #include "coupling/protocol/case_hash.hpp"
 #include "coupling/protocol/case_options.hpp"
+#include "coupling/protocol/exit_before_joining.hpp"
 #include "coupling/protocol/output_directory.hpp"
 #include "coupling/protocol/stop_request.hpp"
 
@@ -160,9 +161,17 @@ coupled::TwoWaySettings two_way_settings(const casefile::CaseFile& cf, const app
   return ts;
 }
 
-int run(int argc, char** argv, const parallel::Communicator& comm) {
+// What main() needs to tell the flight simulation about a failure before the
+// exchange was joined (protocol::report_exit_before_joining).
+struct BeforeJoining {
+  std::string exchange_dir;  ///< empty: standalone, or the command line did not parse
+  bool joining = false;      ///< the exchange's Participant took over (it writes exit.cfd itself)
+};
+
+int run(int argc, char** argv, const parallel::Communicator& comm, BeforeJoining& before) {
   CommandLine o;
   if (const auto rc = parse_command_line(argc, argv, comm, o)) return *rc;
+  before.exchange_dir = o.exchange_dir;
 
   app::Registries registries;
   bc::register_builtin_boundary_conditions(registries.boundaries);
@@ -209,6 +218,7 @@ int run(int argc, char** argv, const parallel::Communicator& comm) {
     if (resume) po.parent_run = resume->run;  // the session must continue the checkpoint's run
     // Before the Participant: its exit guard tells the peer at the first signal, then hands it on.
     protocol::install_stop_request_handlers();
+    before.joining = true;
     coupled::CfdExchange exchange(comm, o.exchange_dir, po);
     coupled::TwoWaySettings ts = two_way_settings(cf, setup);
     ts.case_hash = po.case_hash;
@@ -243,13 +253,23 @@ int main(int argc, char** argv) {
   int rc = 0;
   {
     parallel::Communicator comm(MPI_COMM_WORLD);
+    BeforeJoining before;
+    // A failure before the exchange was joined (a case error, a bad mesh) is
+    // told to the flight simulation at once, instead of leaving it waiting its
+    // whole startup_timeout for a hello that never comes.
+    auto tell_peer = [&](const std::string& reason) {
+      if (comm.is_root() && !before.joining)
+        protocol::report_exit_before_joining(protocol::Side::cfd, before.exchange_dir, reason);
+    };
     try {
-      rc = run(argc, argv, comm);
+      rc = run(argc, argv, comm, before);
     } catch (const casefile::CaseError& e) {
       if (comm.is_root()) std::cerr << "rotorship-cfd: case file errors:\n" << e.what() << "\n";
+      tell_peer(std::string("case file errors: ") + e.what());
       rc = 2;
     } catch (const std::exception& e) {
       std::cerr << "rotorship-cfd (rank " << comm.rank() << "): " << e.what() << "\n";
+      tell_peer(e.what());
       rc = 1;
     }
   }

@@ -6,6 +6,7 @@ add_library(rotorship_protocol STATIC
   crc32.cpp
   data_file.cpp
   exchange_access.cpp
+  exit_before_joining.cpp
   exit_guard.cpp
   flag.cpp
   host.cpp

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 
+#include "coupling/protocol/exit_before_joining.hpp"
 #include "coupling/protocol/output_directory.hpp"
 #include "coupling/protocol/participant.hpp"
 #include "coupling/protocol/process_clock.hpp"
@@ -97,14 +98,19 @@ std::optional<fs::SimCheckpoint> read_resume(const std::string& restart_file, co
   return resume;
 }
 
+/// Two-way: the exchange directory (coupling.exchange_dir or --exchange, else <out>/exchange).
+std::filesystem::path exchange_directory(const fs::FlightsimCase& c, const std::string& out_dir) {
+  return c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
+}
+
 /// Two-way: joins the exchange and sends the trim, unless it resumes (nullptr in the other modes).
+/// `joining` is set once the Participant takes over telling the CFD how this side stops.
 std::unique_ptr<rp::Participant> join_exchange(const fs::FlightsimCase& c, const rotorship::casefile::CaseFile& cf,
                                                const std::string& out_dir, const fs::Aircraft& aircraft,
                                                const fs::TrimResult& trim, const fs::AirVelocityField& wind,
-                                               const std::optional<fs::SimCheckpoint>& resume) {
+                                               const std::optional<fs::SimCheckpoint>& resume, bool& joining) {
   if (c.mode != "two-way") return nullptr;
-  const std::filesystem::path dir =
-      c.exchange_dir.empty() ? std::filesystem::path(out_dir) / "exchange" : std::filesystem::path(c.exchange_dir);
+  const std::filesystem::path dir = exchange_directory(c, out_dir);
   rp::ParticipantOptions po;
   po.peer_timeout = c.peer_timeout;
   po.startup_timeout = c.startup_timeout;
@@ -118,6 +124,7 @@ std::unique_ptr<rp::Participant> join_exchange(const fs::FlightsimCase& c, const
   // A first SIGTERM/SIGINT/SIGHUP stops at the next step with its checkpoint
   // (installed first: the Participant's exit guard tells the CFD at once, then hands it on).
   rp::install_stop_request_handlers();
+  joining = true;
   auto peer = std::make_unique<rp::Participant>(rp::Side::flightsim, dir, po);
   if (!resume) peer->send_trim(fs::make_loads_message(aircraft, trim.state, trim.controls, &wind, 0.0, -1, c.step));
   return peer;
@@ -283,6 +290,14 @@ int main(int argc, char** argv) {
                  "two-way: resume from this checkpoint (<out>/checkpoints/flightsim/step_N.ckpt); the session must "
                  "name its run as parent_run and its step as restart_step (tools/rotorship run CASE --restart RUN_DIR)");
   CLI11_PARSE(app, argc, argv);
+  // A failure before the exchange was joined (a case error, a trim that fails)
+  // is told to the CFD at once, instead of leaving it waiting its whole
+  // startup_timeout for a hello that never comes.
+  std::filesystem::path exchange_path = exchange_dir;  // until the case names the mode and directory
+  bool joining = false;
+  auto tell_peer = [&](const std::string& reason) {
+    if (!joining) rp::report_exit_before_joining(rp::Side::flightsim, exchange_path, reason);
+  };
   try {
     const auto schema = fs::flightsim_schema();
     const auto cf = rotorship::casefile::CaseFile::load(case_path, schema);
@@ -291,6 +306,7 @@ int main(int argc, char** argv) {
     if (!exchange_dir.empty()) c.exchange_dir = exchange_dir;
     if (!airwake_database.empty()) c.airwake_database = airwake_database;
     if (out_dir.empty()) out_dir = "out/" + c.name;
+    exchange_path = c.mode == "two-way" ? exchange_directory(c, out_dir) : std::filesystem::path();
     rp::make_output_directory(out_dir);  // 0750; a world-writable one is refused
 
     const fs::Uh60aModel aircraft = make_aircraft(c);
@@ -298,7 +314,7 @@ int main(int argc, char** argv) {
     const fs::Trimmer trimmer(aircraft, &wind);
     const fs::TrimResult trim = trim_and_report(trimmer, c, out_dir);
     const std::optional<fs::SimCheckpoint> resume = read_resume(restart_file, c, cf, aircraft);
-    const std::unique_ptr<rp::Participant> peer = join_exchange(c, cf, out_dir, aircraft, trim, wind, resume);
+    const std::unique_ptr<rp::Participant> peer = join_exchange(c, cf, out_dir, aircraft, trim, wind, resume, joining);
     const std::unique_ptr<fs::AirwakeField> airwake = open_airwake(c, cf);
     const fs::AirVelocityField* flight_field = airwake ? static_cast<const fs::AirVelocityField*>(airwake.get()) : &wind;
     fly(c, aircraft, trim, wind, flight_field, peer.get(), out_dir, cf.content_hash(), resume);
@@ -308,9 +324,11 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const rotorship::casefile::CaseError& e) {
     std::fprintf(stderr, "rotorship-flightsim: case file errors:\n%s\n", e.what());
+    tell_peer(std::string("case file errors: ") + e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rotorship-flightsim: error: %s\n", e.what());
+    tell_peer(e.what());
     return 1;
   }
 }

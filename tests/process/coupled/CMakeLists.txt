@@ -81,6 +81,15 @@ add_test(NAME "coupled: coupling.startup_timeout stops each program alone on its
 set_tests_properties("coupled: coupling.startup_timeout stops each program alone on its exchange, counted from its start"
                      PROPERTIES TIMEOUT 120 LABELS "process;coupled")
 
+# A side that fails before it joins (a case error after the session exists)
+# stops its peer at once, with its reason, not after startup_timeout.
+add_test(NAME "coupled: a case error before joining stops the peer at once with its reason (both directions)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_failure_before_joining.sh $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny_two_way.yaml)
+set_tests_properties("coupled: a case error before joining stops the peer at once with its reason (both directions)"
+                     PROPERTIES TIMEOUT 180 LABELS "process;coupled")
+
 # Kill and resume: one side killed with SIGKILL after step 5 of 12,
 # resumed by `tools/rotorship run CASE --restart RUN_DIR` from step 4, the
 # latest both sides checkpointed; compared with the uninterrupted run. At the
