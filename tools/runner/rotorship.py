@@ -19,6 +19,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -73,14 +74,41 @@ def check_case(case_path):
         sys.exit(r.returncode)
 
 
-def run(cmd, log_path, cwd=None, monitor=None, append=False):
+# s a program gets to report its peer's failure itself (it reads the peer's
+# exit file, or sees its pid gone) before the runner stops it.
+PEER_GRACE = 5.0
+
+
+def stop_when_peer_fails(p, peer, name):
+    """A thread that sends SIGTERM to `p` if `peer` (a Popen) exits non-zero
+    while `p` runs and `p` has not stopped PEER_GRACE s later: a peer that dies
+    without its exit file (MPI_Abort of a rank other than 0, SIGKILL) would
+    otherwise leave `p` waiting its start-up or peer timeout."""
+    def watch():
+        rc = peer.wait()
+        if rc == 0 or p.poll() is not None:
+            return
+        try:
+            p.wait(timeout=PEER_GRACE)
+        except subprocess.TimeoutExpired:
+            print(f"rotorship: {name} exited with status {rc}; stopping the other program", file=sys.stderr)
+            p.send_signal(signal.SIGTERM)
+    t = threading.Thread(target=watch, daemon=True)
+    t.start()
+    return t
+
+
+def run(cmd, log_path, cwd=None, monitor=None, append=False, peer=None, peer_name=""):
     """Runs cmd, its output to log_path (appended to with `append`) and the
     terminal; with a progress Monitor (progress.py) watching the log, the
-    flight simulation's own progress lines go to the log only."""
+    flight simulation's own progress lines go to the log only. With `peer` (a
+    Popen of the other program), cmd is stopped if the peer fails first."""
     print("rotorship: $ " + " ".join(str(c) for c in cmd), file=sys.stderr)
     with open(log_path, "a" if append else "w") as log:
         p = subprocess.Popen([str(c) for c in cmd], cwd=cwd, stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True, bufsize=1)
+        if peer is not None:
+            stop_when_peer_fails(p, peer, peer_name)
         for line in p.stdout:
             if monitor is None or not progress.is_flightsim_progress(line):
                 sys.stderr.write(line)
@@ -253,11 +281,11 @@ def run_two_way(case_path, doc, out, args, resume=None):
                               flightsim_log=out / "flightsim.log") as mon:
             rc_fs = run([TOP / "tools" / "launch-flightsim", case_path, "--exchange", exchange, "--out", out] +
                         (["--restart", resume.flightsim] if resume else []),
-                        out / "flightsim.log", monitor=mon, append=bool(resume))
+                        out / "flightsim.log", monitor=mon, append=bool(resume), peer=cfd, peer_name="the CFD")
         if rc_fs != 0:
             # A flight sim that stopped early leaves the CFD waiting (it reports the
             # peer's exit itself within its peer timeout); do not wait that long.
-            time.sleep(5)
+            time.sleep(PEER_GRACE)
             if cfd.poll() is None:
                 cfd.send_signal(signal.SIGTERM)
         rc_cfd = cfd.wait()

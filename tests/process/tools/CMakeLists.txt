@@ -3,3 +3,10 @@ add_test(NAME "tools: every tool's --help prints its usage, exits 0 within secon
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_tool_help.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties("tools: every tool's --help prints its usage, exits 0 within seconds and builds nothing"
                      PROPERTIES TIMEOUT 200 LABELS "process;tools")
+
+# The runner stops one program when the other exits non-zero (after a grace
+# period in which the program may report its peer's exit file itself).
+add_test(NAME "tools: the runner stops one program when its peer exits non-zero"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_runner_peer_stop.py ${PROJECT_SOURCE_DIR})
+set_tests_properties("tools: the runner stops one program when its peer exits non-zero"
+                     PROPERTIES TIMEOUT 60 LABELS "process;tools")
