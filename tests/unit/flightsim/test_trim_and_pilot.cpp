@@ -111,9 +111,12 @@ TEST_CASE("The pilot brings the aircraft back to its station after an offset", "
   const Uh60aModel model = make_model();
   const Vec3 station(0, 0, -35 * un::ft);
   const TrimResult trim = Trimmer(model, nullptr).trim({station, Vec3::Zero(), 0.0});
-  State x0 = trim.state;
-  x0[idx::position] += 3.0;       // 3 m North of the station
-  x0[idx::position + 2] -= 1.0;   // 1 m high
+  // Zeroed before the copy: GCC 12 cannot see that the copy of a State
+  // (runtime size, fixed capacity) writes the position, and warns
+  // -Wmaybe-uninitialized on the offset below otherwise.
+  State x0 = State::Zero(trim.state.size());
+  x0 = trim.state;
+  x0.segment<3>(idx::position) += Vec3(3.0, 0.0, -1.0);  // 3 m North of the station, 1 m high
   Simulation sim(model, nullptr, x0, 0.01);
   PilotModel pilot({}, Trajectory({{0.0, station, 0.0}}), {trim.controls, trim.roll, trim.pitch});
   for (int n = 0; n < 3000; ++n) {
