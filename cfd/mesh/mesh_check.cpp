@@ -57,56 +57,42 @@ class Listing {
   std::size_t m_count = 0;
 };
 
-}  // namespace
-
-std::string MeshCheck::report(const std::string& context) const {
-  std::ostringstream s;
-  s << context << ": the mesh is not usable (" << problems.size() << " kind" << (problems.size() == 1 ? "" : "s")
-    << " of problem):";
-  for (const auto& p : problems) s << "\n  - " << p;
-  return s.str();
-}
-
-void MeshCheck::throw_if_failed(const std::string& context) const {
-  if (!ok()) throw std::runtime_error(report(context));
-}
-
-MeshCheck check_mesh(const TetMesh& m, std::span<const std::string> mapped) {
-  MeshCheck r;
+// Indices first: nothing else is safe to compute with bad ones. False (and
+// the problem recorded) if any is out of range.
+bool check_indices(const TetMesh& m, MeshCheck& r) {
   const auto nn = static_cast<std::int64_t>(m.nodes.size());
   const int ng = static_cast<int>(m.group_names.size());
-
-  // Indices first: nothing else is safe to compute with bad ones.
-  {
-    Listing bad;
-    for (std::size_t c = 0; c < m.tets.size(); ++c)
-      for (auto v : m.tets[c])
-        if (v < 0 || v >= nn) {
-          bad.add("cell " + std::to_string(c) + " uses node " + std::to_string(v));
-          break;
-        }
-    if (m.boundary_face_group.size() != m.boundary_faces.size())
-      bad.add(std::to_string(m.boundary_faces.size()) + " boundary faces but " +
-              std::to_string(m.boundary_face_group.size()) + " group indices");
-    for (std::size_t f = 0; f < m.boundary_faces.size(); ++f) {
-      for (auto v : m.boundary_faces[f])
-        if (v < 0 || v >= nn) {
-          bad.add("boundary face " + std::to_string(f) + " uses node " + std::to_string(v));
-          break;
-        }
-      if (f < m.boundary_face_group.size() && (m.boundary_face_group[f] < 0 || m.boundary_face_group[f] >= ng))
-        bad.add("boundary face " + std::to_string(f) + " has group index " + std::to_string(m.boundary_face_group[f]));
-    }
-    r.bad_indices = bad.count();
-    if (bad.count()) {
-      r.problems.push_back(bad.text("bad node or group indices (nodes: " + std::to_string(nn) + ", groups: " +
-                                        std::to_string(ng) + ")",
-                                    "The mesh data is corrupt: regenerate or re-read it."));
-      return r;
-    }
+  Listing bad;
+  for (std::size_t c = 0; c < m.tets.size(); ++c)
+    for (auto v : m.tets[c])
+      if (v < 0 || v >= nn) {
+        bad.add("cell " + std::to_string(c) + " uses node " + std::to_string(v));
+        break;
+      }
+  if (m.boundary_face_group.size() != m.boundary_faces.size())
+    bad.add(std::to_string(m.boundary_faces.size()) + " boundary faces but " +
+            std::to_string(m.boundary_face_group.size()) + " group indices");
+  for (std::size_t f = 0; f < m.boundary_faces.size(); ++f) {
+    for (auto v : m.boundary_faces[f])
+      if (v < 0 || v >= nn) {
+        bad.add("boundary face " + std::to_string(f) + " uses node " + std::to_string(v));
+        break;
+      }
+    if (f < m.boundary_face_group.size() && (m.boundary_face_group[f] < 0 || m.boundary_face_group[f] >= ng))
+      bad.add("boundary face " + std::to_string(f) + " has group index " + std::to_string(m.boundary_face_group[f]));
   }
+  r.bad_indices = bad.count();
+  if (bad.count()) {
+    r.problems.push_back(bad.text("bad node or group indices (nodes: " + std::to_string(nn) + ", groups: " +
+                                      std::to_string(ng) + ")",
+                                  "The mesh data is corrupt: regenerate or re-read it."));
+    return false;
+  }
+  return true;
+}
 
-  // Cell volumes against the cell's own scale.
+// Cell volumes against the cell's own scale.
+void check_volumes(const TetMesh& m, MeshCheck& r) {
   Listing inverted, flat;
   for (std::size_t c = 0; c < m.tets.size(); ++c) {
     const double v = tet_volume(m, c);
@@ -125,8 +111,10 @@ MeshCheck check_mesh(const TetMesh& m, std::span<const std::string> mapped) {
   if (flat.count())
     r.problems.push_back(flat.text("zero-volume cells (|V| <= 1e-12 l_max^3)",
                                    "Remesh: these slivers have no interior; check for duplicate or coplanar nodes there."));
+}
 
-  // Faces of all cells, sorted: count 1 = surface, 2 = interior, > 2 = non-manifold.
+// Faces of all cells, sorted: count 1 = surface, 2 = interior, > 2 = non-manifold.
+void check_faces(const TetMesh& m, MeshCheck& r) {
   std::vector<std::pair<FaceKey, std::size_t>> faces;
   faces.reserve(4 * m.tets.size());
   for (std::size_t c = 0; c < m.tets.size(); ++c) {
@@ -213,9 +201,12 @@ MeshCheck check_mesh(const TetMesh& m, std::span<const std::string> mapped) {
   if (duplicates.count())
     r.problems.push_back(duplicates.text("boundary faces listed twice",
                                          "Each boundary surface must be in exactly one physical group."));
+}
 
-  // Names: every group with faces must have a boundary condition, and every
-  // mapped name must exist.
+// Names: every group with faces must have a boundary condition, and every
+// mapped name must exist.
+void check_group_names(const TetMesh& m, std::span<const std::string> mapped, MeshCheck& r) {
+  const int ng = static_cast<int>(m.group_names.size());
   std::vector<std::size_t> faces_in(static_cast<std::size_t>(ng), 0);
   for (int g : m.boundary_face_group) ++faces_in[static_cast<std::size_t>(g)];
   std::string mapped_list;
@@ -246,6 +237,28 @@ MeshCheck check_mesh(const TetMesh& m, std::span<const std::string> mapped) {
     r.problems.push_back("the case maps a boundary condition to group '" + name +
                          "', which has no faces in the mesh; the mesh has: " +
                          (mesh_list.empty() ? "(no groups)" : mesh_list) + ".\n  Check the spelling, or the mesh's physical groups.");
+}
+
+}  // namespace
+
+std::string MeshCheck::report(const std::string& context) const {
+  std::ostringstream s;
+  s << context << ": the mesh is not usable (" << problems.size() << " kind" << (problems.size() == 1 ? "" : "s")
+    << " of problem):";
+  for (const auto& p : problems) s << "\n  - " << p;
+  return s.str();
+}
+
+void MeshCheck::throw_if_failed(const std::string& context) const {
+  if (!ok()) throw std::runtime_error(report(context));
+}
+
+MeshCheck check_mesh(const TetMesh& m, std::span<const std::string> mapped) {
+  MeshCheck r;
+  if (!check_indices(m, r)) return r;
+  check_volumes(m, r);
+  check_faces(m, r);
+  check_group_names(m, mapped, r);
   return r;
 }
 
