@@ -132,6 +132,162 @@ struct Pass {
 };
 
 
+using SizeField = std::function<double(double, double, double)>;
+
+/// What building the geometry leaves for naming the cut's surfaces.
+struct GeometryParts {
+  std::vector<GeometrySurface> surfaces;  ///< the geometry meshed alone
+  GeometryInfo info;
+};
+
+// The geometry first, so that a .geo's own entity numbers are free; then
+// the domain and boxes with the next free numbers. The geometry is also
+// meshed alone (its surfaces), to name the cut's surfaces by it.
+GeometryParts build_geometry(const MeshGenSpec& s, double scale, double finest, const SizeField& size) {
+  namespace occ = gmsh::model::occ;
+  gmsh::vectorpair tools;
+  GeometryParts parts;
+  if (s.geometry) {
+    gmsh::option::setString("Geometry.OCCTargetUnit", "M");
+    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * scale * finest);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", scale * s.cell_size);
+    parts.surfaces = mesh_geometry_surfaces(*s.geometry, size, "rotorship");
+    tools = load_geometry(*s.geometry, &parts.info);
+    check_geometry_in_domain(*s.geometry, parts.info, s.x_min, s.x_max, s.y_min, s.y_max, s.height);
+    // A .geo may set mesh options of its own: ours again.
+    for (const auto& [name, value] : gmsh_thread_options(s)) gmsh::option::setNumber(name, value);
+    for (const auto& [name, value] : gmsh_options(s)) gmsh::option::setNumber(name, value);
+  }
+  const int domain = occ::addBox(s.x_min, s.y_min, -s.height, s.x_max - s.x_min, s.y_max - s.y_min, s.height);
+  for (const auto& b : s.boxes)
+    tools.push_back({3, occ::addBox(b.x_min, b.y_min, -b.height, b.x_max - b.x_min, b.y_max - b.y_min, b.height)});
+  if (!tools.empty()) {
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::cut({{3, domain}}, tools, out, map);
+    if (out.size() != 1)
+      throw std::runtime_error("the boolean cut left " + std::to_string(out.size()) + " volumes, expected 1");
+  }
+  occ::synchronize();
+  return parts;
+}
+
+/// The boundary surfaces by group name, and those left for the geometry to name.
+struct SurfaceNames {
+  std::map<std::string, std::vector<int>> groups;
+  std::vector<int> from_geometry;  ///< named after the 2-D mesh, by the geometry's surfaces
+};
+
+// Name each surface by where it lies.
+SurfaceNames name_boundary_surfaces(const MeshGenSpec& s) {
+  const double tol = 1e-6 * std::max({s.x_max - s.x_min, s.y_max - s.y_min, s.height});
+  auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
+  SurfaceNames names;
+  gmsh::vectorpair surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+    std::string name;
+    if (near(z0, 0.0) && near(z1, 0.0)) name = "ground";
+    else if (near(z0, -s.height) && near(z1, -s.height)) name = "top";
+    else if (near(x0, s.x_min) && near(x1, s.x_min)) name = "south";
+    else if (near(x0, s.x_max) && near(x1, s.x_max)) name = "north";
+    else if (near(y0, s.y_min) && near(y1, s.y_min)) name = "west";
+    else if (near(y0, s.y_max) && near(y1, s.y_max)) name = "east";
+    else
+      for (const auto& b : s.boxes)
+        if (x0 >= b.x_min - tol && x1 <= b.x_max + tol && y0 >= b.y_min - tol && y1 <= b.y_max + tol &&
+            z0 >= -b.height - tol && z1 <= tol) {
+          name = b.group;
+          break;
+        }
+    if (name.empty() && s.geometry) {
+      names.from_geometry.push_back(tag);
+      continue;
+    }
+    if (name.empty())
+      throw std::runtime_error("surface " + std::to_string(tag) + " (bounding box x " + std::to_string(x0) + ".." +
+                               std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1) +
+                               ", z " + std::to_string(z0) + ".." + std::to_string(z1) +
+                               " m) is on no domain side and no box");
+    names.groups[name].push_back(tag);
+  }
+  return names;
+}
+
+/// The physical groups' order: ground, the boxes', the geometry's, then the other sides.
+std::vector<std::string> group_order(const MeshGenSpec& s, const GeometryInfo& info) {
+  std::vector<std::string> order{"ground"};
+  for (const auto& b : s.boxes)
+    if (std::find(order.begin(), order.end(), b.group) == order.end()) order.push_back(b.group);
+  for (const auto& g : info.groups)
+    if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
+  for (const char* n : {"south", "north", "west", "east", "top"}) order.push_back(n);
+  return order;
+}
+
+/// One physical surface group per named group (in `order`), one volume "fluid";
+/// returns (name, physical tag) of the surface groups.
+std::vector<std::pair<std::string, int>> add_physical_groups(const std::vector<std::string>& order,
+                                                             const std::map<std::string, std::vector<int>>& groups) {
+  std::vector<std::pair<std::string, int>> physical;
+  for (const auto& name : order) {
+    const auto it = groups.find(name);
+    if (it == groups.end()) continue;
+    const int p = gmsh::model::addPhysicalGroup(2, it->second);
+    gmsh::model::setPhysicalName(2, p, name);
+    physical.emplace_back(name, p);
+  }
+  gmsh::vectorpair volumes;
+  gmsh::model::getEntities(volumes, 3);
+  std::vector<int> vtags;
+  for (const auto& v : volumes) vtags.push_back(v.second);
+  gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, vtags), "fluid");
+  return physical;
+}
+
+// Hand-over: nodes renumbered 0-based in tag order, cells oriented positive.
+TetMesh read_mesh_back(const std::vector<std::pair<std::string, int>>& physical) {
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coord, param;
+  gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, false, false);
+  std::size_t max_tag = 0;
+  for (auto t : node_tags) max_tag = std::max(max_tag, t);
+  std::vector<std::int64_t> index(max_tag + 1, -1);
+  TetMesh m;
+  m.nodes.resize(node_tags.size());
+  for (std::size_t i = 0; i < node_tags.size(); ++i) {
+    index[node_tags[i]] = static_cast<std::int64_t>(i);
+    m.nodes[i] = {coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]};
+  }
+  // getElementsByType fills vectors only when they are empty (it preallocates for tasks).
+  std::vector<std::size_t> elem_tags, elem_nodes;
+  gmsh::model::mesh::getElementsByType(4, elem_tags, elem_nodes);
+  m.tets.resize(elem_tags.size());
+  for (std::size_t e = 0; e < elem_tags.size(); ++e) {
+    auto& t = m.tets[e];
+    for (int k = 0; k < 4; ++k) t[k] = index[elem_nodes[4 * e + k]];
+    if (signed_volume6(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]], m.nodes[t[3]]) < 0.0) std::swap(t[2], t[3]);
+  }
+  for (const auto& [name, p] : physical) {
+    const int g = static_cast<int>(m.group_names.size());
+    m.group_names.push_back(name);
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(2, p, entities);
+    for (int e : entities) {
+      elem_tags.clear();
+      elem_nodes.clear();
+      gmsh::model::mesh::getElementsByType(2, elem_tags, elem_nodes, e);
+      for (std::size_t f = 0; f < elem_tags.size(); ++f) {
+        m.boundary_faces.push_back({index[elem_nodes[3 * f]], index[elem_nodes[3 * f + 1]], index[elem_nodes[3 * f + 2]]});
+        m.boundary_face_group.push_back(g);
+      }
+    }
+  }
+  return m;
+}
+
 Pass mesh_once(const MeshGenSpec& s, double scale) {
   GmshSession session;
   for (const auto& [name, value] : gmsh_thread_options(s)) gmsh::option::setNumber(name, value);
@@ -139,98 +295,17 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
   std::string stage = "building the geometry";
   Pass pass;
   try {
-    namespace occ = gmsh::model::occ;
     gmsh::model::add("rotorship");
     double finest = s.cell_size;
     for (const auto& r : s.refinements) finest = std::min(finest, r.cell_size);
     auto size = [&s, scale](double x, double y, double z) { return scale * target_size(s, {x, y, z}); };
-    // The geometry first, so that a .geo's own entity numbers are free; then
-    // the domain and boxes with the next free numbers. The geometry is also
-    // meshed alone (its surfaces), to name the cut's surfaces by it.
-    gmsh::vectorpair tools;
-    std::vector<GeometrySurface> geometry_surfaces;
-    GeometryInfo geometry_info;
-    if (s.geometry) {
-      gmsh::option::setString("Geometry.OCCTargetUnit", "M");
-      gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * scale * finest);
-      gmsh::option::setNumber("Mesh.MeshSizeMax", scale * s.cell_size);
-      geometry_surfaces = mesh_geometry_surfaces(*s.geometry, size, "rotorship");
-      tools = load_geometry(*s.geometry, &geometry_info);
-      check_geometry_in_domain(*s.geometry, geometry_info, s.x_min, s.x_max, s.y_min, s.y_max, s.height);
-      // A .geo may set mesh options of its own: ours again.
-      for (const auto& [name, value] : gmsh_thread_options(s)) gmsh::option::setNumber(name, value);
-      for (const auto& [name, value] : gmsh_options(s)) gmsh::option::setNumber(name, value);
-    }
-    const int domain = occ::addBox(s.x_min, s.y_min, -s.height, s.x_max - s.x_min, s.y_max - s.y_min, s.height);
-    for (const auto& b : s.boxes)
-      tools.push_back({3, occ::addBox(b.x_min, b.y_min, -b.height, b.x_max - b.x_min, b.y_max - b.y_min, b.height)});
-    if (!tools.empty()) {
-      gmsh::vectorpair out;
-      std::vector<gmsh::vectorpair> map;
-      occ::cut({{3, domain}}, tools, out, map);
-      if (out.size() != 1)
-        throw std::runtime_error("the boolean cut left " + std::to_string(out.size()) + " volumes, expected 1");
-    }
-    occ::synchronize();
+    const GeometryParts geometry = build_geometry(s, scale, finest, size);
 
-    // Name each surface by where it lies.
     stage = "naming the boundary surfaces";
-    const double tol = 1e-6 * std::max({s.x_max - s.x_min, s.y_max - s.y_min, s.height});
-    auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
-    std::map<std::string, std::vector<int>> groups;
-    std::vector<int> from_geometry;  // named after the 2-D mesh, by geometry_surfaces
-    gmsh::vectorpair surfaces;
-    gmsh::model::getEntities(surfaces, 2);
-    for (const auto& [dim, tag] : surfaces) {
-      double x0, y0, z0, x1, y1, z1;
-      gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-      std::string name;
-      if (near(z0, 0.0) && near(z1, 0.0)) name = "ground";
-      else if (near(z0, -s.height) && near(z1, -s.height)) name = "top";
-      else if (near(x0, s.x_min) && near(x1, s.x_min)) name = "south";
-      else if (near(x0, s.x_max) && near(x1, s.x_max)) name = "north";
-      else if (near(y0, s.y_min) && near(y1, s.y_min)) name = "west";
-      else if (near(y0, s.y_max) && near(y1, s.y_max)) name = "east";
-      else
-        for (const auto& b : s.boxes)
-          if (x0 >= b.x_min - tol && x1 <= b.x_max + tol && y0 >= b.y_min - tol && y1 <= b.y_max + tol &&
-              z0 >= -b.height - tol && z1 <= tol) {
-            name = b.group;
-            break;
-          }
-      if (name.empty() && s.geometry) {
-        from_geometry.push_back(tag);
-        continue;
-      }
-      if (name.empty())
-        throw std::runtime_error("surface " + std::to_string(tag) + " (bounding box x " + std::to_string(x0) + ".." +
-                                 std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1) +
-                                 ", z " + std::to_string(z0) + ".." + std::to_string(z1) +
-                                 " m) is on no domain side and no box");
-      groups[name].push_back(tag);
-    }
-    std::vector<std::string> order{"ground"};
-    for (const auto& b : s.boxes)
-      if (std::find(order.begin(), order.end(), b.group) == order.end()) order.push_back(b.group);
-    for (const auto& g : geometry_info.groups)
-      if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
-    for (const char* n : {"south", "north", "west", "east", "top"}) order.push_back(n);
+    SurfaceNames names = name_boundary_surfaces(s);
+    const std::vector<std::string> order = group_order(s, geometry.info);
     std::vector<std::pair<std::string, int>> physical;
-    auto add_physical_groups = [&] {
-      for (const auto& name : order) {
-        const auto it = groups.find(name);
-        if (it == groups.end()) continue;
-        const int p = gmsh::model::addPhysicalGroup(2, it->second);
-        gmsh::model::setPhysicalName(2, p, name);
-        physical.emplace_back(name, p);
-      }
-      gmsh::vectorpair volumes;
-      gmsh::model::getEntities(volumes, 3);
-      std::vector<int> vtags;
-      for (const auto& v : volumes) vtags.push_back(v.second);
-      gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, vtags), "fluid");
-    };
-    if (!s.geometry) add_physical_groups();
+    if (!s.geometry) physical = add_physical_groups(order, names.groups);
 
     // Sizes only from target_size (scaled).
     stage = "meshing";
@@ -240,51 +315,15 @@ Pass mesh_once(const MeshGenSpec& s, double scale) {
     gmsh::model::mesh::generate(2);
     if (s.geometry) {
       stage = "naming the geometry's surfaces";
-      name_geometry_surfaces(*s.geometry, geometry_info, geometry_surfaces, from_geometry, size, groups);
-      add_physical_groups();
+      name_geometry_surfaces(*s.geometry, geometry.info, geometry.surfaces, names.from_geometry, size, names.groups);
+      physical = add_physical_groups(order, names.groups);
     }
     const auto t0 = std::chrono::steady_clock::now();
     gmsh::model::mesh::generate(3);
     pass.seconds_3d = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    // Hand-over: nodes renumbered 0-based in tag order, cells oriented positive.
     stage = "reading the mesh back";
-    std::vector<std::size_t> node_tags;
-    std::vector<double> coord, param;
-    gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, false, false);
-    std::size_t max_tag = 0;
-    for (auto t : node_tags) max_tag = std::max(max_tag, t);
-    std::vector<std::int64_t> index(max_tag + 1, -1);
-    TetMesh& m = pass.mesh;
-    m.nodes.resize(node_tags.size());
-    for (std::size_t i = 0; i < node_tags.size(); ++i) {
-      index[node_tags[i]] = static_cast<std::int64_t>(i);
-      m.nodes[i] = {coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]};
-    }
-    // getElementsByType fills vectors only when they are empty (it preallocates for tasks).
-    std::vector<std::size_t> elem_tags, elem_nodes;
-    gmsh::model::mesh::getElementsByType(4, elem_tags, elem_nodes);
-    m.tets.resize(elem_tags.size());
-    for (std::size_t e = 0; e < elem_tags.size(); ++e) {
-      auto& t = m.tets[e];
-      for (int k = 0; k < 4; ++k) t[k] = index[elem_nodes[4 * e + k]];
-      if (signed_volume6(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]], m.nodes[t[3]]) < 0.0) std::swap(t[2], t[3]);
-    }
-    for (const auto& [name, p] : physical) {
-      const int g = static_cast<int>(m.group_names.size());
-      m.group_names.push_back(name);
-      std::vector<int> entities;
-      gmsh::model::getEntitiesForPhysicalGroup(2, p, entities);
-      for (int e : entities) {
-        elem_tags.clear();
-        elem_nodes.clear();
-        gmsh::model::mesh::getElementsByType(2, elem_tags, elem_nodes, e);
-        for (std::size_t f = 0; f < elem_tags.size(); ++f) {
-          m.boundary_faces.push_back({index[elem_nodes[3 * f]], index[elem_nodes[3 * f + 1]], index[elem_nodes[3 * f + 2]]});
-          m.boundary_face_group.push_back(g);
-        }
-      }
-    }
+    pass.mesh = read_mesh_back(physical);
   } catch (const GeometryError&) {
     throw;  // names the file; it is not Gmsh's failure
   } catch (const std::exception& e) {
