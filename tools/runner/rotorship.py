@@ -9,7 +9,8 @@ Modes (the paper's three):
   two-way  both programs at once, exchanging loads and velocities each step;
            both checkpoint every coupling.checkpoint_interval steps, and
            `run CASE --restart RUN_DIR` resumes a stopped run (restart.py)
-`study` runs several modes of one case side by side and compares them (study.py).
+`study` runs several modes of one case side by side and compares them (study.py);
+`compare` puts several studies' metrics in one table (study_table.py).
 """
 import argparse
 import datetime
@@ -328,8 +329,24 @@ def main():
     st.add_argument("--modes", default="none,one-way,two-way", help="comma-separated (default: all three)")
     st.add_argument("--out", type=Path, help="study folder (default runs/study-<name>; re-runs reuse finished modes)")
     st.add_argument("--ranks", type=int, default=os.cpu_count() or 1, help="CFD MPI ranks")
+    cm = sub.add_parser("compare", help="several studies side by side: one row of D_c, index_in and wall "
+                                        "times per study folder (study_table.py)")
+    cm.add_argument("studies", type=Path, nargs="+", help="study folders (tools/rotorship study --out)")
+    cm.add_argument("--out", type=Path, help="also write the table to this file (markdown)")
     args = ap.parse_args()
 
+    if args.command == "compare":
+        import study_table
+        try:
+            text = study_table.table(args.studies)
+        except study_table.StudyTableError as e:
+            fail(str(e))
+        if args.out:
+            tmp = args.out.with_name(args.out.name + ".tmp")
+            tmp.write_text(text)
+            os.replace(tmp, args.out)
+        print(text, end="")
+        return
     if args.command == "case-doc":
         sys.exit(subprocess.run([str(find_program("rotorship-case-doc"))]).returncode)
     case_path = args.case.resolve()

@@ -4,7 +4,8 @@ The coupling modes (none, one-way, two-way) of one case, each in its own
 subfolder of one study folder, on the case's cached mesh (.cache/mesh, so
 the rotor-free database run and the two-way run use the same tetrahedra),
 then the overlay figures (study_plots.py), the interaction metrics
-(metrics.py) and report.md, whose last line is also the command's:
+(metrics.py, also as metrics.json for `tools/rotorship compare`,
+study_table.py) and report.md, whose last line is also the command's:
     study case=NAME d_lat_in=... d_lon_in=... d_coll_in=... d_ped_in=... d_alt_ft=... index_in=...
 
 Each mode runs as `rotorship.py run CASE --mode M --out STUDY/M` in a child
@@ -31,6 +32,7 @@ import metrics
 import restart
 import ship_flow
 import study_plots
+import study_table
 
 MODES = ("none", "one-way", "two-way")
 MARKER = "DONE.json"
@@ -201,6 +203,9 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
         metric_error = None
     report = report_text(name, case_path, out, modes, results, failures, d, activity, figures, flow,
                          coupling_duration, skip, metric_error)
+    write_atomic(out / study_table.METRICS_FILE,
+                 study_table.metrics_json(name, case_path, case_sha256(case_path), coupling_duration, skip,
+                                          results, failures, d, activity))
     write_atomic(out / "report.md", report)
     print(f"rotorship: study report: {out / 'report.md'}", file=sys.stderr)
     for f in figures:

@@ -83,3 +83,16 @@ assert speeds and max(speeds) > 1.0, "the flow figure shows no wind"
 print(f"ok: {last}")
 print(f"ok: figures {', '.join(figures)} and flow ({len(times)} times: {times}), each with its CSV")
 PY
+
+# 4. metrics.json and `tools/rotorship compare` agree with the report's last line.
+"$top/tools/rotorship" compare "$work/study" "$work/broken" --out "$work/table.md" >"$work/compare.out" \
+  || { echo "FAIL: tools/rotorship compare"; exit 1; }
+/usr/bin/python3 - "$work/table.md" "$work/b.out" <<'PY'
+import re, sys
+table, last = open(sys.argv[1]).read().splitlines(), open(sys.argv[2]).read().strip().splitlines()[-1]
+index = re.search(r"index_in=(\S+)$", last).group(1)
+rows = [l.split("|")[1:-1] for l in table[2:4]]
+assert rows[0][0].strip() == "hangar-tiny-study" and rows[0][11].strip() == index, (rows[0], index)
+assert rows[1][12].strip() == "failed" and rows[1][11].strip() == "-", rows[1]
+print(f"ok: tools/rotorship compare: index_in {index} as the report's, the failed study's one-way shown failed")
+PY

@@ -1,7 +1,8 @@
-# The study's metrics on synthetic histories with known answers (Python; the runner's own interpreter).
-add_test(NAME "study: metrics on synthetic histories (RMS, band power, time grids)"
+# The study's metrics on synthetic histories with known answers, and `tools/rotorship compare` on synthetic
+# study folders (Python; the runner's own interpreter).
+add_test(NAME "study: metrics on synthetic histories (RMS, band power, time grids) and the compare table"
          COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR} -p "test_*.py")
-set_tests_properties("study: metrics on synthetic histories (RMS, band power, time grids)"
+set_tests_properties("study: metrics on synthetic histories (RMS, band power, time grids) and the compare table"
                      PROPERTIES TIMEOUT 60 LABELS "unit;study")
 
 # tools/runner/sfs2_airwake.py (cases/ship-sfs2): the reattachment length and recirculation footprint on
