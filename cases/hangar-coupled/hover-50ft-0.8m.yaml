@@ -27,10 +27,15 @@ coupling:
   trim_time: 2 s           # CFD time with the trim loads: the rotor wake reaches the ground and the hangar's flow settles
   peer_timeout: 300 s
 cfd:
-  cfl: 0.9
+  # The series' numerics, the same on every size (2 m: hover-*-2m.yaml): the fast opt-ins of
+  # bench/README.md "All levers together" (3.05x on the 2 m case). Four-stage SSP RK at CFL 1.8
+  # and the mesh relocated so its worst cells no longer set the step. They make the 0.8 m step
+  # affordable here; README.md "The mesh series" sets the 2 m step with them beside it without.
+  cfl: 1.8
   scheme:
     order: 2
     limiter: true
+    time_integrator: ssp-rk4-3
   domain:
     x: [-150 m, 150 m]
     y: [-150 m, 300 m]
@@ -41,6 +46,7 @@ cfd:
       y: [-120 ft, 0 ft]
       height: 40 ft
   mesh:
+    optimize: step-length
     cell_size: 20 m
     refinement:
       - center: [0 m, 10 m, -8 m]       # the hangar, its near wake and both hover points
@@ -103,7 +109,4 @@ flightsim:
   gross_weight: 16000 lb
   initial: {north: 0 ft, east: 50 ft, altitude: 22 ft, heading: 270 deg}
   trajectory: {kind: station-keeping}
-  # The mesh series (README.md, "The mesh series") was flown with proportional attitude
-  # loops; these keep its results reproducible. Today's default adds the trim follow-up.
-  pilot: {roll_integral_gain: 0, pitch_integral_gain: 0}
   output_interval: 0.05 s
