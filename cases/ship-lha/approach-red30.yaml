@@ -21,10 +21,14 @@ coupling:
   trim_time: 20 s           # CFD time with the trim loads: the airwake of a 250 m ship needs a flow-through (250 m at 15 m/s: 16 s)
   peer_timeout: 300 s
 cfd:
-  cfl: 0.9
+  # The fast opt-ins of bench/README.md "All levers together": four-stage SSP RK at CFL 1.8 and
+  # the mesh relocated so its worst cells no longer set the step (dt 2.1e-3 s against 6.7e-4 s
+  # with the defaults, CFL 0.9, ssp-rk3 and no relocation), so the 44 s of CFD time fit an afternoon.
+  cfl: 1.8
   scheme:
     order: 2
     limiter: true
+    time_integrator: ssp-rk4-3
   domain:
     x: [-250 m, 200 m]
     y: [-450 m, 300 m]
@@ -33,6 +37,7 @@ cfd:
     file: lha.geo
     frame: east-north-up
   mesh:
+    optimize: step-length
     cell_size: 30 m
     refinement:
       - center: [-10 m, -125 m, -20 m]  # the ship and its near wake

@@ -1,7 +1,7 @@
 # The paper's ship case (Alpman et al. 2007, "Results for Approach to the
 # LHA"): the UH-60A flies the last 24 s of an approach to landing spot 8 of an
 # LHA-class ship, bow West, in a steady 30 kt wind over the deck at 30 deg,
-# fully coupled. Workstation size (estimated 5-6 h two-way on 2 shared cores); the ship,
+# fully coupled. Workstation size; the ship,
 # the path and every estimate are in README.md.
 #   tools/rotorship run cases/ship-lha/approach.yaml              (two-way)
 #   tools/rotorship run cases/ship-lha/approach.yaml --mode none  (Pitt-Peters, steady wind)
@@ -29,10 +29,14 @@ coupling:
   trim_time: 20 s           # CFD time with the trim loads: the airwake of a 250 m ship needs a flow-through (250 m at 15 m/s: 16 s)
   peer_timeout: 300 s
 cfd:
-  cfl: 0.9
+  # The fast opt-ins of bench/README.md "All levers together": four-stage SSP RK at CFL 1.8 and
+  # the mesh relocated so its worst cells no longer set the step (dt 2.1e-3 s against 6.7e-4 s
+  # with the defaults, CFL 0.9, ssp-rk3 and no relocation), so the 44 s of CFD time fit an afternoon.
+  cfl: 1.8
   scheme:
     order: 2
     limiter: true
+    time_integrator: ssp-rk4-3
   domain:
     x: [-250 m, 200 m]
     y: [-450 m, 300 m]
@@ -41,6 +45,7 @@ cfd:
     file: lha.geo
     frame: east-north-up
   mesh:
+    optimize: step-length
     cell_size: 30 m
     refinement:
       - center: [-10 m, -125 m, -20 m]  # the ship and its near wake toward the port quarter
