@@ -14,6 +14,15 @@ add_test(NAME "coupled: two-way run over the LHA's spot 8 (cases/ship-lha/tiny.y
                  ${PROJECT_SOURCE_DIR}/cases/ship-lha/tiny.yaml 1e-3)
 set_tests_properties("coupled: two-way run over the LHA's spot 8 (cases/ship-lha/tiny.yaml), 5 steps"
                      PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
+# The SFS2 hover of cases/ship-sfs2 (its geometry file's mesh with the fast numerics: CFL 1.8,
+# ssp-rk4-3, the step-length mesh) over the deck in a 40 kt headwind: the first step's thrust
+# within 0.1 % of the trim's mean (measured: 0.05 %).
+add_test(NAME "coupled: two-way hover over the SFS2's deck (cases/ship-sfs2/tiny-hover.yaml), 5 steps"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way.sh $<TARGET_FILE:rotorship-cfd>
+                 $<TARGET_FILE:rotorship-flightsim> $<TARGET_FILE:rotorship-session>
+                 ${PROJECT_SOURCE_DIR}/cases/ship-sfs2/tiny-hover.yaml 1e-3)
+set_tests_properties("coupled: two-way hover over the SFS2's deck (cases/ship-sfs2/tiny-hover.yaml), 5 steps"
+                     PROPERTIES TIMEOUT 240 LABELS "process;coupled" PROCESSORS 2)
 # A positivity failure in the same run: failure checkpoint, cause, the peer told through exit.cfd.
 add_test(NAME "coupled: a positivity failure of a two-way run stops both programs with the cell and a checkpoint"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_two_way_failure.sh $<TARGET_FILE:rotorship-cfd>
