@@ -3,7 +3,7 @@
 # above the sea, 20 ft above the deck) over the deck's centre: the paper's
 # hover-in-airwake study (Alpman et al. 2007, "Results for Hover in Hangar
 # Airwake") on the benchmark frigate. The ship and the mesh are headwind.yaml's
-# plus a 2 m rotor box; every choice and its label: README.md, "The hover".
+# plus a 2 m rotor box; every choice and its label: README.md, "The hover over the deck".
 #   tools/rotorship study cases/ship-sfs2/hover.yaml --ranks 2   (none, one-way, two-way)
 #   tools/rotorship run cases/ship-sfs2/hover.yaml               (two-way)
 #   build/cfd/mesh/rotorship-mesh cases/ship-sfs2/hover.yaml
