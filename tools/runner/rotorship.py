@@ -342,9 +342,8 @@ def main():
         except study_table.StudyTableError as e:
             fail(str(e))
         if args.out:
-            tmp = args.out.with_name(args.out.name + ".tmp")
-            tmp.write_text(text)
-            os.replace(tmp, args.out)
+            from atomic_file import write_atomic
+            write_atomic(args.out, text)
         print(text, end="")
         return
     if args.command == "case-doc":

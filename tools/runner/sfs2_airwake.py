@@ -33,7 +33,6 @@ Statistical steadiness: the same numbers from each half of the window
 import argparse
 import json
 import math
-import os
 import re
 import sys
 from dataclasses import dataclass
@@ -42,6 +41,7 @@ from pathlib import Path
 import numpy as np
 
 import case_values
+from atomic_file import write_atomic
 import output_csv
 
 FT = 0.3048
@@ -357,12 +357,6 @@ def analyse(frame, run_dir, centre="centre_plane", deck="deck_level", t_from=6.0
     if probes and probes_csv.exists():
         res["probes_along_ship_mps"] = probe_halves(probes_csv, frame, probes, t_from, t_to)
     return res, fields
-
-
-def write_atomic(path, text):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def summary_lines(res, name):

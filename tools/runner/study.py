@@ -20,7 +20,6 @@ share is resumed from the latest (`run --restart`, restart.py) instead.
 import datetime
 import hashlib
 import json
-import os
 import shutil
 import subprocess
 import sys
@@ -28,6 +27,7 @@ import time
 from pathlib import Path
 
 import child_signals
+from atomic_file import write_atomic
 import metrics
 import restart
 import ship_flow
@@ -44,12 +44,6 @@ def skip_seconds(duration):
     (the tests' tiny case) skips its first half instead, so the window is
     never empty."""
     return SKIP_S if duration >= SKIP_S + 1.0 - 1e-9 else duration / 2.0
-
-
-def write_atomic(path, text):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def case_sha256(case_path):
