@@ -1,9 +1,16 @@
 #pragma once
 // history.csv: the quantities of the paper's figures 7-10 and 12-15, in the
-// paper's units. Written to a temporary file in the same directory and
-// renamed over history.csv on close(), so a reader never sees half a file.
-// A resumed two-way run starts from the text its checkpoint holds (text()
-// at the checkpoint's step) and appends to it.
+// paper's units: time; the CG's position (north_ft, east_ft, altitude_ft) and
+// attitude; the four controls; main-rotor thrust, mean inflow ratio and
+// tail-rotor thrust; last the main-rotor hub's position in the Earth frame
+// (hub_north_ft, hub_east_ft, hub_altitude_ft: ModelOutputs::main_hub_position,
+// the point the CFD gets as the hub; the flow figures draw the disk there).
+// Readers go by column name; a new column goes at the end.
+// Written to a temporary file in the same directory and renamed over
+// history.csv on close(), so a reader never sees half a file. A resumed
+// two-way run starts from the text its checkpoint holds (text() at the
+// checkpoint's step) and appends to it; a checkpoint whose text has another
+// header (an older program's) is refused.
 
 #include <filesystem>
 #include <fstream>

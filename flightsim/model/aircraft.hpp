@@ -48,6 +48,9 @@ struct ModelOutputs {
   double coning = 0, flap_1c = 0, flap_1s = 0;
   double mean_inflow = 0;  ///< mean downward inflow through the disk per Omega R (incl. external flow in two-way)
   double lateral_accel_g = 0;  ///< lateral specific force fed to the stabilator schedule, g (HT's own side force left out)
+  /// m, Earth frame (x North, y East, z down): the main-rotor hub, the point sent to the CFD
+  /// as RotorLoads::hub_position (the CG plus the body-to-Earth rotation of the hub's offset).
+  Vec3 main_hub_position = Vec3::Zero();
 };
 
 /// One rotor as the CFD sees it: Earth frame, SI, forces ON THE AIR.

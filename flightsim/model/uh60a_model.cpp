@@ -109,6 +109,7 @@ struct Uh60aModel::Evaluation {
   Eigen::Quaterniond q;
   Mat3 Ceb, Cbe;
   Vec3 v, w;
+  Vec3 hub_earth = Vec3::Zero();  // the main-rotor hub, Earth frame
   int nseg = 0;
   bool rotor_flow_outside = false, pp_on = false, wash_on = false;
   // main rotor
@@ -135,6 +136,7 @@ State Uh60aModel::derivative(double t, const State& x, const StickInputs& u, con
   e.Cbe = e.Ceb.transpose();
   e.v = Vec3(x[idx::velocity], x[idx::velocity + 1], x[idx::velocity + 2]);
   e.w = Vec3(x[idx::rate], x[idx::rate + 1], x[idx::rate + 2]);
+  e.hub_earth = main_hub_earth(x, e.Ceb);
   e.nseg = m_rotor.blade_count() * m_rotor.segment_count();
   e.rotor_flow_outside = field && field->includes_rotor_induced_flow();
   e.pp_on = m_options.pitt_peters && !e.rotor_flow_outside;
@@ -332,8 +334,7 @@ State Uh60aModel::rates(const State& x, const Evaluation& e) const {
     pi.c1c = ro.c1c;
     pi.omega = d.rotor.omega;
     if (m_options.ground_effect) {
-      const Vec3 hub_e = Vec3(x[idx::position], x[idx::position + 1], x[idx::position + 2]) + e.Ceb * m_hub;
-      const double height = std::max(m_options.ground_z - hub_e.z(), 0.5 * d.rotor.radius);
+      const double height = std::max(m_options.ground_z - e.hub_earth.z(), 0.5 * d.rotor.radius);
       const double ratio = d.rotor.radius / (4.0 * height);
       pi.ground_factor = 1.0 - ratio * ratio;
     }
@@ -365,6 +366,11 @@ void Uh60aModel::fill_outputs(const Evaluation& e, ModelOutputs& out) const {
   out.flap_1s = ro.flap_1s;
   out.mean_inflow = e.lambda0 + e.mu_z;
   out.lateral_accel_g = e.ay_g;
+  out.main_hub_position = e.hub_earth;
+}
+
+Vec3 Uh60aModel::main_hub_earth(const State& x, const Mat3& Ceb) const {
+  return Vec3(x[idx::position], x[idx::position + 1], x[idx::position + 2]) + Ceb * m_hub;
 }
 
 std::vector<RotorLoads> Uh60aModel::rotor_loads(const State& x, const ModelOutputs& out) const {
@@ -375,7 +381,7 @@ std::vector<RotorLoads> Uh60aModel::rotor_loads(const State& x, const ModelOutpu
   const Vec3 r(x[idx::position], x[idx::position + 1], x[idx::position + 2]);
   RotorLoads main;
   main.name = "main";
-  main.hub_position = r + Ceb * m_hub;
+  main.hub_position = main_hub_earth(x, Ceb);
   main.shaft_axis = Ces * Vec3(0, 0, -1);
   main.rotor_speed = d.rotor.omega;
   main.rotation_sense = 1;

@@ -52,6 +52,8 @@ class Uh60aModel final : public Aircraft {
   Vec3 relative_velocity(const Evaluation& e, const Vec3& r_b, int point) const;
   State rates(const State& x, const Evaluation& e) const;
   void fill_outputs(const Evaluation& e, ModelOutputs& out) const;
+  /// The main-rotor hub in the Earth frame: r + Ceb m_hub (the one place it is computed).
+  Vec3 main_hub_earth(const State& x, const Mat3& Ceb) const;
 
   Uh60aData m_data;
   AircraftConfig m_config;
