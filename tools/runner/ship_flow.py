@@ -8,8 +8,10 @@ from rotorship-cfd's slice CSV (cfd/io/plane_slice: nu points along u_axis
 fastest, then nv along v_axis); the horizontal coordinate drawn is the
 distance along u_axis from the slice's origin, the vertical one the height
 above the sea (z down in the CFD). Points inside the ship have no velocity
-(NaN) and are drawn grey. The rotor disk is drawn where the hub is within one
-rotor radius of the plane, as the chord of the disk that the plane cuts.
+(NaN) and are drawn grey. The rotor disk is drawn where the main-rotor hub
+(history.csv's hub_* columns; the CG in a history written before they
+existed) is within one rotor radius of the plane, as the chord of the
+horizontal disk that the plane cuts, at the hub's height.
 """
 from pathlib import Path
 
@@ -18,7 +20,6 @@ import numpy as np
 import study_plots
 
 ROTOR_RADIUS_M = study_plots.ROTOR_RADIUS_M
-FT = 0.3048
 
 
 def plane_lattice(points):
@@ -43,11 +44,13 @@ def plane_lattice(points):
 
 
 def hub_on_plane(history, t, origin, u):
-    """(distance along u, height, distance from the plane) of the rotor hub at
-    coupled time t, from a flight history (north_ft, east_ft, altitude_ft)."""
-    hub = np.array([np.interp(t, history["time_s"], history["north_ft"]) * FT,
-                    np.interp(t, history["time_s"], history["east_ft"]) * FT,
-                    -np.interp(t, history["time_s"], history["altitude_ft"]) * FT])
+    """(distance along u, height, distance from the plane) of the main-rotor
+    hub at coupled time t, from a flight history: its hub columns
+    (hub_north_ft, hub_east_ft, hub_altitude_ft), or in a history written
+    before they existed the CG's (north_ft, east_ft, altitude_ft; see
+    study_plots.rotor_hub_m)."""
+    north, east, alt = study_plots.rotor_hub_m(history, t)
+    hub = np.array([north, east, -alt])  # the CFD's frame: z down
     d = hub - origin
     normal = np.cross(u, [0.0, 0.0, 1.0])
     normal /= np.linalg.norm(normal)
@@ -104,7 +107,7 @@ def vertical_velocity_figure(sources, duration, out, case_name, rotor=None, slic
     fig.colorbar(filled, ax=axes, orientation="horizontal", fraction=0.05, aspect=40,
                  label="Vertical velocity, up (m/s)")
     fig.suptitle(f"Vertical velocity on the vertical plane through the landing spot ({case_name}); "
-                 "grey: the ship; black: the rotor disk's chord in the plane", fontsize=10)
+                 "grey: the ship; black: the rotor disk's chord in the plane at the hub", fontsize=10)
     png = Path(out) / "vertical_velocity.png"
     study_plots._save(fig, png, dpi=64)
     study_plots._write_csv(png.with_suffix(".csv"),

@@ -2,7 +2,9 @@
 Figs 7/12 position, 8/13 attitude, 9/14 cyclic, 10/15 collective and pedals
 (the modes overlaid, one colour each), and Figs 11/16 the velocity vectors on
 the vertical plane through the hangar centre, rotor-free airwake (what the
-one-way run flies through) left and two-way right, at four times. Each PNG
+one-way run flies through) left and two-way right, at four times, with the
+rotor disk drawn at the main-rotor hub's position (history.csv's hub_*
+columns; the CG's in a history written before they existed). Each PNG
 has the CSV of the data drawn in it beside it (same name, .csv).
 """
 import csv
@@ -30,8 +32,13 @@ HISTORY_FIGURES = [
                                                         ("pedals_in", "Pedals (in)")]),
 ]
 
-# The history.csv columns the figures draw (flow_figure: east_ft, altitude_ft).
+# The history.csv columns the figures need. The flow figures draw the rotor
+# disk at the main-rotor hub (HUB_COLUMNS) when the history has it, else at
+# the CG (CG_COLUMNS, required): see rotor_hub_m.
 HISTORY_COLUMNS = ["time_s"] + [c for _, _, panels in HISTORY_FIGURES for c, _ in panels]
+HUB_COLUMNS = ("hub_north_ft", "hub_east_ft", "hub_altitude_ft")
+CG_COLUMNS = ("north_ft", "east_ft", "altitude_ft")
+FT = 0.3048
 # A plane slice's columns (cfd/io/plane_slice.hpp): the CFD time of the slice, then the points and velocities.
 SLICE_COLUMNS = ["time_s", "x_m", "y_m", "z_m", "u_mps", "v_mps", "w_mps"]
 
@@ -115,11 +122,24 @@ def pick_times(times, duration, count=4):
 ROTOR_RADIUS_M = 8.18  # UH-60A main rotor (26.83 ft)
 
 
+def rotor_hub_m(history, t):
+    """(North, East, altitude) in m of the main-rotor hub at coupled time t,
+    interpolated in a flight history: its hub columns (the Earth-frame point
+    the flight simulation sends the CFD as the hub, about 1.7 m above the CG
+    in level flight). A history written before those columns existed has only
+    the CG's position, which is used instead (the disk then drawn about 1.7 m
+    below the hub and 0.4 m aft of it)."""
+    cols = HUB_COLUMNS if all(c in history for c in HUB_COLUMNS) else CG_COLUMNS
+    return np.array([np.interp(t, history["time_s"], history[c]) * FT for c in cols])
+
+
 def flow_figure(sources, duration, out, case_name, rotor=None, stride=(6, 3), slice_name=None):
     """sources: {panel title: (slice folder, CFD time of coupled time 0)},
-    two of them (left, right); rotor: {panel title: history} whose hub
-    position (East, altitude) is drawn as the rotor disk's trace. Returns the
-    PNG path, or None if they share no slice time."""
+    two of them (left, right); rotor: {panel title: flight history}: the
+    rotor disk is drawn as a line one diameter wide, centred on the hub's East
+    position and at its height (rotor_hub_m: the hub columns, or the CG's in
+    an older history). Returns the PNG path, or None if they share no slice
+    time."""
     (left, (ldir, loff)), (right, (rdir, roff)) = list(sources.items())
     lt, rt = slice_times(ldir, loff, slice_name), slice_times(rdir, roff, slice_name)
     common = sorted(set(lt) & set(rt))
@@ -146,8 +166,7 @@ def flow_figure(sources, duration, out, case_name, rotor=None, stride=(6, 3), sl
             ax.quiver(Y[sl], H[sl], V[sl], W[sl], angles="xy", scale_units="xy", scale=1.0, width=0.0025)
             h = (rotor or {}).get(title)
             if h is not None:
-                east = np.interp(t, h["time_s"], h["east_ft"]) * 0.3048
-                alt = np.interp(t, h["time_s"], h["altitude_ft"]) * 0.3048
+                _, east, alt = rotor_hub_m(h, t)
                 ax.plot([east - ROTOR_RADIUS_M, east + ROTOR_RADIUS_M], [alt, alt], color="tab:red", lw=2.5)
             ax.set_title(f"{title}, t = {t:g} s", fontsize=9)
             if c == 0:
@@ -157,7 +176,7 @@ def flow_figure(sources, duration, out, case_name, rotor=None, stride=(6, 3), sl
     for ax in axes[-1]:
         ax.set_xlabel("East (m), hangar's downwind face at 0")
     fig.suptitle(f"Velocity vectors on the vertical plane through the hangar centre ({case_name}); "
-                 "arrow length: 1 m per m/s; red: the rotor disk", fontsize=10)
+                 "arrow length: 1 m per m/s; red: the rotor disk at the hub", fontsize=10)
     fig.tight_layout()
     png = Path(out) / "flow.png"
     _save(fig, png, dpi=64)  # about 250 kB: small enough to commit beside a README

@@ -78,6 +78,31 @@ class Lattice(unittest.TestCase):
         self.assertAlmostEqual(alt, 20.0, places=9)
         self.assertAlmostEqual(off, 3.0, places=9)
 
+    def test_hub_columns_are_used_when_present(self):
+        # The CG as above; the hub 1.7 m above it, 0.4 m further along the track and
+        # 1 m further off the plane, moving along the track at 2 m/s.
+        u = U_AXIS / np.linalg.norm(U_AXIS)
+        n = np.cross(u, [0, 0, 1.0])
+        ft = 0.3048
+        t = np.array([0.0, 10.0])
+        cg = ORIGIN + 40.0 * u + 3.0 * n
+        hub = cg + 0.4 * u + 1.0 * n
+        h = {"time_s": t, "north_ft": np.full(2, cg[0] / ft), "east_ft": np.full(2, cg[1] / ft),
+             "altitude_ft": np.full(2, 20.0 / ft),
+             "hub_north_ft": (hub[0] + 2.0 * t * u[0]) / ft, "hub_east_ft": (hub[1] + 2.0 * t * u[1]) / ft,
+             "hub_altitude_ft": np.full(2, 21.7 / ft)}
+        s, alt, off = ship_flow.hub_on_plane(h, 5.0, ORIGIN, u)
+        self.assertAlmostEqual(s, 40.4 + 10.0, places=9)
+        self.assertAlmostEqual(alt, 21.7, places=9)
+        self.assertAlmostEqual(off, 4.0, places=9)
+        # an older history (no hub columns, or only some of them): the CG's
+        for drop in (("hub_north_ft", "hub_east_ft", "hub_altitude_ft"), ("hub_altitude_ft",)):
+            old = {k: v for k, v in h.items() if k not in drop}
+            s, alt, off = ship_flow.hub_on_plane(old, 5.0, ORIGIN, u)
+            self.assertAlmostEqual(s, 40.0, places=9)
+            self.assertAlmostEqual(alt, 20.0, places=9)
+            self.assertAlmostEqual(off, 3.0, places=9)
+
 
 class Figure(unittest.TestCase):
     def test_csv_carries_the_field_at_the_chosen_times(self):
