@@ -14,8 +14,6 @@ Modes (the paper's three):
 """
 import argparse
 import datetime
-import hashlib
-import json
 import os
 import shutil
 import signal
@@ -25,6 +23,7 @@ import threading
 import time
 from pathlib import Path
 
+import airwake_cache
 import case_values
 import child_signals
 import output_csv
@@ -135,15 +134,10 @@ def mesh_cache():
 
 
 def airwake_database_for(case):
-    """The directory of the rotor-free run whose database this case uses:
-    cached by the case's CFD inputs, wind, atmosphere, duration and trim time
-    (their values in SI, defaults included, so that "16 kt" and "8.2311 m/s"
-    share a database), so the same airwake serves every trajectory flown through it."""
-    key = json.dumps(case.section("cfd") | case.section("wind") | case.section("atmosphere") |
-                     {"duration": case.value("coupling.duration"), "trim_time": case.value("coupling.trim_time")},
-                     sort_keys=True)
-    h = hashlib.sha256(key.encode()).hexdigest()[:16]
-    return TOP / ".cache" / "airwake" / h
+    """The directory of the rotor-free run whose database this case uses,
+    cached by what the CFD reads (airwake_cache.py), so the same airwake
+    serves every trajectory flown through it."""
+    return TOP / ".cache" / "airwake" / airwake_cache.cache_key(case.values(), case.path.parent)
 
 
 def airwake_study_dir(case):
