@@ -240,7 +240,8 @@ void fly(const fs::FlightsimCase& c, const fs::Aircraft& aircraft, const fs::Tri
     if (c.pilot_on)
       u = pilot.controls(sim.time(), sim.position(), sim.velocity_earth(), fs::euler_angles(x),
                          x.segment<3>(fs::idx::rate), c.step);
-    if (n % every == 0) hist.write(sim.time(), x, u, sim.outputs(u));
+    // the pilot's own reference (its path), also when the pilot is off
+    if (n % every == 0) hist.write(sim.time(), x, u, sim.outputs(u), pilot.path().at(sim.time()));
     if (n == n_steps) break;
     if (peer)
       peer->send_loads(fs::make_loads_message(aircraft, x, u, n == 0 ? &wind : &exchanged, sim.time(), n, c.step));

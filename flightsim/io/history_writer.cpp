@@ -12,7 +12,7 @@ namespace rotorship::flightsim {
 const char* HistoryWriter::header() {
   return "time_s,north_ft,east_ft,altitude_ft,roll_deg,pitch_deg,heading_deg,lateral_cyclic_in,"
          "longitudinal_cyclic_in,collective_in,pedals_in,thrust_lbf,inflow_ratio,tail_thrust_lbf,"
-         "hub_north_ft,hub_east_ft,hub_altitude_ft";
+         "hub_north_ft,hub_east_ft,hub_altitude_ft,ref_north_ft,ref_east_ft,ref_altitude_ft,ref_heading_deg";
 }
 
 HistoryWriter::HistoryWriter(std::filesystem::path final_path, const std::string& resume_from)
@@ -42,17 +42,22 @@ HistoryWriter::~HistoryWriter() {
   }
 }
 
-void HistoryWriter::write(double t, const State& x, const StickInputs& u, const ModelOutputs& o) {
+void HistoryWriter::write(double t, const State& x, const StickInputs& u, const ModelOutputs& o,
+                          const Waypoint& ref) {
   namespace un = rotorship::units;
   const Vec3 e = euler_angles(x);
-  char line[512];
+  char line[640];
   const Vec3& hub = o.main_hub_position;
+  const Vec3& r = ref.position;
   std::snprintf(line, sizeof line,
-                "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.6f,%.2f,%.4f,%.4f,%.4f\n", t,
+                "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.6f,%.2f,%.4f,%.4f,%.4f,"
+                "%.4f,%.4f,%.4f,%.4f\n",
+                t,
                 x[idx::position] * un::per_ft, x[idx::position + 1] * un::per_ft, -x[idx::position + 2] * un::per_ft,
                 e.x() * un::per_deg, e.y() * un::per_deg, e.z() * un::per_deg, u.lateral_in, u.longitudinal_in,
                 u.collective_in, u.pedal_in, o.thrust / un::lbf, o.mean_inflow, o.tail_thrust / un::lbf,
-                hub.x() * un::per_ft, hub.y() * un::per_ft, -hub.z() * un::per_ft);
+                hub.x() * un::per_ft, hub.y() * un::per_ft, -hub.z() * un::per_ft, r.x() * un::per_ft,
+                r.y() * un::per_ft, -r.z() * un::per_ft, ref.heading * un::per_deg);
   m_out << line;
   m_text += line;
 }

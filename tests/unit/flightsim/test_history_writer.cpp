@@ -87,7 +87,7 @@ TEST_CASE("flightsim: history.csv's hub columns are the CG plus the body-to-Eart
       // the same point the CFD gets as the main rotor's hub
       const Vec3 sent = model.rotor_loads(states[i], o).front().hub_position;
       CHECK((o.main_hub_position - sent).norm() < 1e-12);
-      w.write(0.05 * static_cast<double>(i), states[i], hover.controls, o);
+      w.write(0.05 * static_cast<double>(i), states[i], hover.controls, o, Waypoint{});
     }
     w.close();
   }
@@ -144,5 +144,9 @@ TEST_CASE("flightsim: a checkpoint's history with another header is refused, say
   const std::string head = HistoryWriter::header();
   HistoryWriter ok(path, head + "\n");
   CHECK(ok.text() == head + "\n");
-  CHECK(head.ends_with(",tail_thrust_lbf,hub_north_ft,hub_east_ft,hub_altitude_ft"));
+  CHECK(head.ends_with(",tail_thrust_lbf,hub_north_ft,hub_east_ft,hub_altitude_ft,ref_north_ft,ref_east_ft,"
+                       "ref_altitude_ft,ref_heading_deg"));
+  // the 17 columns before the pilot's reference was added are another header too
+  const std::string before_ref = head.substr(0, head.find(",ref_north_ft")) + "\n0.0000,0,0,500\n";
+  CHECK_THROWS_WITH(HistoryWriter(path, before_ref), Catch::Contains("another header"));
 }
