@@ -4,7 +4,8 @@ The coupling modes (none, one-way, two-way) of one case, each in its own
 subfolder of one study folder, on the case's cached mesh (.cache/mesh, so
 the rotor-free database run and the two-way run use the same tetrahedra),
 then the overlay figures (study_plots.py), the interaction metrics
-(metrics.py, also as metrics.json for `tools/rotorship compare`,
+(metrics.py), how well each mode held the pilot's reference (tracking.py),
+both also as metrics.json for `tools/rotorship compare`,
 study_table.py) and report.md, whose last line is also the command's:
     study case=NAME d_lat_in=... d_lon_in=... d_coll_in=... d_ped_in=... d_alt_ft=... index_in=...
 
@@ -33,6 +34,7 @@ import restart
 import ship_flow
 import study_plots
 import study_table
+import tracking
 
 MODES = ("none", "one-way", "two-way")
 MARKER = "DONE.json"
@@ -185,6 +187,10 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
     d = None
     skip = skip_seconds(coupling_duration)
     try:
+        track = {m: tracking.tracking(h, skip) for m, h in histories.items()}
+    except metrics.MetricError:
+        track = {}  # no row in the window: the activity below says so
+    try:
         activity = {m: metrics.control_activity(h, skip) for m, h in histories.items()}
         if "one-way" in histories and "two-way" in histories:
             d = metrics.interaction(histories["two-way"], histories["one-way"], skip)
@@ -196,10 +202,10 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
     else:
         metric_error = None
     report = report_text(name, case_path, out, modes, results, failures, d, activity, figures, flow,
-                         coupling_duration, skip, metric_error)
+                         coupling_duration, skip, metric_error, track)
     write_atomic(out / study_table.METRICS_FILE,
                  study_table.metrics_json(name, case_path, case_sha256(case_path), coupling_duration, skip,
-                                          results, failures, d, activity))
+                                          results, failures, d, activity, track))
     write_atomic(out / "report.md", report)
     print(f"rotorship: study report: {out / 'report.md'}", file=sys.stderr)
     for f in figures:
@@ -215,7 +221,7 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
 
 
 def report_text(name, case_path, out, modes, results, failures, d, activity, figures, flow, duration, skip,
-                metric_error=None):
+                metric_error=None, track=None):
     L = [f"# Study: {name}", "",
          f"Case file `{case_path}` (SHA-256 {case_sha256(case_path)[:16]}), coupled duration {duration:g} s; "
          f"study folder `{out}`.", "",
@@ -245,6 +251,8 @@ def report_text(name, case_path, out, modes, results, failures, d, activity, fig
         for m, a in activity.items():
             L.append(f"| {m} | " + " | ".join(f"{a[k][0]:.4f} / {a[k][1]:.5f}" for k, _ in metrics.CONTROLS) + " |")
         L.append("")
+    if track:
+        L += tracking.report_section(track, skip)
     L += ["## Figures (PNG; the data behind each beside it as CSV)", ""]
     for f in figures:
         L.append(f"- `{Path(f).name}` (`{Path(f).with_suffix('.csv').name}`)")

@@ -3,7 +3,9 @@
 Each study folder holds metrics.json, written by `tools/rotorship study`
 (study.py) beside report.md: the case, the coupled window, the two-way minus
 one-way differences D (metrics.interaction) and the modes' wall times. The
-table puts one study per row, in the order given, so that the hangar's mesh
+table puts one study per row (its last column: the two-way run's largest
+horizontal distance from the pilot's reference over the window, when
+metrics.json has it), in the order given, so that the hangar's mesh
 series, its two heights and the ship cases can be read against each other
 (the paper's comparison, and issue 15's index_in table).
 """
@@ -23,10 +25,12 @@ class StudyTableError(Exception):
     """A study folder whose metrics cannot be read: the message names it and what is missing."""
 
 
-def metrics_json(name, case_path, case_sha, duration, window_start, results, failures, d, activity):
+def metrics_json(name, case_path, case_sha, duration, window_start, results, failures, d, activity, track=None):
     """metrics.json's text. results: mode -> DONE marker (wall_s, finished);
     failures: mode -> {rc, log, error}; d: metrics.interaction or None;
-    activity: mode -> metrics.control_activity (control -> (RMS rate, band power))."""
+    activity: mode -> metrics.control_activity (control -> (RMS rate, band power));
+    track: mode -> tracking.tracking (None for a history without the reference
+    columns; the key "tracking" is absent from older files)."""
     doc = {
         "format": FORMAT,
         "case": name,
@@ -39,6 +43,7 @@ def metrics_json(name, case_path, case_sha, duration, window_start, results, fai
         "interaction": d,
         "activity": {m: {k: {"rate_rms_in_per_s": v[0], "band_power_in2_per_s2": v[1]} for k, v in a.items()}
                      for m, a in activity.items()},
+        "tracking": track or {},
     }
     return json.dumps(doc, indent=1, sort_keys=True) + "\n"
 
@@ -70,17 +75,25 @@ def _wall(doc, mode):
     return "failed" if mode in doc["failed"] else "-"
 
 
+def _two_way_horiz(doc):
+    """The two-way run's largest horizontal distance from the pilot's reference
+    over the window (tracking.py), or '-' (a metrics.json from before it, or a
+    history without the reference columns)."""
+    tr = (doc.get("tracking") or {}).get("two-way")
+    return _cell(tr["window"]["horiz_max_ft"], 3) if tr else "-"
+
+
 def table(folders):
     """The markdown table of the studies in `folders`, one row each; a study
     without both coupled modes has '-' in its D columns."""
     docs = [(Path(f), read_study(f)) for f in folders]
     head = (["case", "coupled (s)", "window from (s)"] + [h for _, h in D_COLUMNS] +
-            ["one-way wall (s)", "two-way wall (s)"])
+            ["one-way wall (s)", "two-way wall (s)", "two-way max horiz err (ft)"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for _, doc in docs:
         d = doc["interaction"] or {}
         row = ([doc["case"], f"{doc['coupled_duration_s']:g}", f"{doc['window_start_s']:g}"] +
-               [_cell(d.get(k)) for k, _ in D_COLUMNS] + [_wall(doc, "one-way"), _wall(doc, "two-way")])
+               [_cell(d.get(k)) for k, _ in D_COLUMNS] + [_wall(doc, "one-way"), _wall(doc, "two-way"), _two_way_horiz(doc)])
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
     lines += [f"- {doc['case']}: `{folder}` (case file `{doc['case_file']}`, SHA-256 {doc['case_sha256'][:16]})"

@@ -96,3 +96,32 @@ assert rows[0][0].strip() == "hangar-tiny-study" and rows[0][11].strip() == inde
 assert rows[1][12].strip() == "failed" and rows[1][11].strip() == "-", rows[1]
 print(f"ok: tools/rotorship compare: index_in {index} as the report's, the failed study's one-way shown failed")
 PY
+
+# 5. The pilot's reference: every mode's history.csv carries the case's hover point (flightsim.initial), and
+#    report.md's "Holding the reference", metrics.json and compare's last column agree with the history.
+/usr/bin/python3 - "$work/study" "$work/table.md" <<'PY'
+import csv, json, math, sys
+from pathlib import Path
+study, table = Path(sys.argv[1]), open(sys.argv[2]).read().splitlines()
+doc = json.loads((study / "metrics.json").read_text())
+skip = doc["window_start_s"]
+report = (study / "report.md").read_text()
+assert "## Holding the reference" in report, "report.md lacks the reference table"
+for mode in ("none", "one-way", "two-way"):
+    rows = list(csv.DictReader(open(study / mode / "history.csv")))
+    ref = {(float(r["ref_north_ft"]), float(r["ref_east_ft"]), float(r["ref_altitude_ft"]),
+            float(r["ref_heading_deg"])) for r in rows}
+    assert ref == {(0.0, 100.0, 35.0, 270.0)}, (mode, ref)  # tiny.yaml's flightsim.initial
+    horiz = [math.hypot(float(r["north_ft"]), float(r["east_ft"]) - 100.0) for r in rows]
+    win = [h for r, h in zip(rows, horiz) if float(r["time_s"]) >= skip - 1e-6]
+    tr = doc["tracking"][mode]
+    assert abs(tr["whole"]["horiz_max_ft"] - max(horiz)) < 1e-9, (mode, tr["whole"], max(horiz))
+    assert abs(tr["window"]["horiz_max_ft"] - max(win)) < 1e-9, (mode, tr["window"], max(win))
+    assert abs(tr["last"]["height_ft"] - (float(rows[-1]["altitude_ft"]) - 35.0)) < 1e-9, (mode, tr["last"])
+    line = [l for l in report.splitlines() if l.startswith(f"| {mode} | whole run |")]
+    assert len(line) == 1 and f"| {max(horiz):.3f} |" in line[0], (mode, line)
+    print(f"ok: {mode}: the reference is the hover point; largest horizontal error {max(horiz):.4f} ft")
+cell = table[2].split("|")[-2].strip()
+assert cell == f"{doc['tracking']['two-way']['window']['horiz_max_ft']:.3f}", (cell, table[2])
+print(f"ok: tools/rotorship compare: two-way max horiz err {cell} ft as metrics.json's")
+PY

@@ -21,13 +21,13 @@ def d_of(index):
             "alt": 1.5, "roll": 2.5, "pitch": 0.5, "heading": 1.25, "index": index}
 
 
-def write_study(folder, name, d, modes=("none", "one-way", "two-way"), failed=()):
+def write_study(folder, name, d, modes=("none", "one-way", "two-way"), failed=(), track=None):
     folder.mkdir(parents=True)
     results = {m: {"wall_s": 100.0 * (i + 1), "finished": "2026-12-17T09:00:00+00:00"} for i, m in enumerate(modes)}
     failures = {m: {"rc": 1, "log": str(folder / m / "run.log"), "error": "x"} for m in failed}
     activity = {m: {"lat": (0.5, 0.25)} for m in modes}
     text = study_table.metrics_json(name, folder / "case.yaml", "ab" * 32, 5.0, 2.0, results, failures, d,
-                                    activity)
+                                    activity, track)
     (folder / study_table.METRICS_FILE).write_text(text)
 
 
@@ -38,13 +38,32 @@ class Table(unittest.TestCase):
             write_study(a, "hangar-100ft", d_of(0.2))
             write_study(b, "hangar-50ft", d_of(0.4))
             lines = study_table.table([b, a]).splitlines()
-            self.assertEqual(lines[0].count("|"), 15)  # 14 columns
+            self.assertEqual(lines[0].count("|"), 16)  # 15 columns
             rows = [l.split("|")[1:-1] for l in lines[2:4]]
             self.assertEqual([r[0].strip() for r in rows], ["hangar-50ft", "hangar-100ft"])
             self.assertEqual(rows[0][11].strip(), "0.4000")  # index_in
             self.assertEqual(rows[1][3].strip(), "0.3000")  # D_lat = 0.2 + 0.1
             self.assertEqual(rows[1][7].strip(), "1.5000")  # D_alt
-            self.assertEqual([r.strip() for r in rows[0][12:]], ["200", "300"])  # one-way, two-way walls
+            self.assertEqual([r.strip() for r in rows[0][12:14]], ["200", "300"])  # one-way, two-way walls
+            self.assertEqual(rows[0][14].strip(), "-")  # no tracking in these metrics
+
+    def test_the_two_way_largest_horizontal_error_over_the_window_and_older_files_without_it(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b, c = Path(tmp) / "a", Path(tmp) / "b", Path(tmp) / "c"
+            span = {"horiz_max_ft": 8.15, "horiz_rms_ft": 3.0, "height_max_ft": -1.0, "height_rms_ft": 0.5,
+                    "heading_max_deg": 0.25}
+            tr = {"whole": dict(span, horiz_max_ft=9.5), "window": span,
+                  "last": {"horiz_ft": 1.0, "height_ft": 0.0, "heading_deg": 0.0}}
+            write_study(a, "ship", d_of(0.2), track={"one-way": None, "two-way": tr})
+            write_study(b, "older", d_of(0.2), track={"two-way": None})
+            write_study(c, "oldest", d_of(0.2))
+            doc = json.loads((c / study_table.METRICS_FILE).read_text())
+            del doc["tracking"]  # a metrics.json written before the key existed
+            (c / study_table.METRICS_FILE).write_text(json.dumps(doc))
+            self.assertEqual(study_table.read_study(a)["tracking"]["two-way"]["last"]["horiz_ft"], 1.0)
+            lines = study_table.table([a, b, c]).splitlines()
+            self.assertTrue(lines[0].rstrip(" |").endswith("two-way max horiz err (ft)"))
+            self.assertEqual([l.split("|")[-2].strip() for l in lines[2:5]], ["8.150", "-", "-"])
 
     def test_a_study_without_an_interaction_shows_dashes_and_its_failed_mode(self):
         with tempfile.TemporaryDirectory() as tmp:
