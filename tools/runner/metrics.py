@@ -11,6 +11,12 @@ Definitions (the issue's, after Alpman et al. 2007 and Lee & Horn 2005):
   central differences, np.gradient) and its power in the pilot-workload band
   0.2-2 Hz (Lee & Horn 2005, the paper's ref. 5), defined below.
 - index_in = the mean of the four control D_c (in).
+- The split of D_q: with x = q_two-way - q_one-way over the window,
+  D_q^2 = mean(x)^2 + std(x)^2 (population std). The mean is a steady
+  offset between the two modes (a different trim: e.g. the CFD's inflow
+  through the disk against Pitt-Peters'); the std is the part that changes in
+  time, the dynamic interaction. index_fluct_in = the mean of the four
+  control stds (in).
 
 Time grids. Two histories on the same grid (the flight simulation writes
 every output_interval from t = 0 in every mode) are compared sample by
@@ -144,6 +150,19 @@ def interaction(two_way, one_way, t_start):
                                 angle=(key == "heading"))
     d["index"] = sum(d[k] for k, _ in CONTROLS) / len(CONTROLS)
     return d
+
+
+def interaction_split(two_way, one_way, t_start):
+    """(mean, std) over the window of (q_two-way - q_one-way) for the controls
+    and states of interaction(), and "index_fluct": the mean of the four
+    control stds. mean^2 + std^2 = D_q^2."""
+    s = {}
+    for key, col in CONTROLS + STATES:
+        _, a, b = paired(two_way["time_s"], two_way[col], one_way["time_s"], one_way[col], t_start)
+        x = wrap_deg(a - b) if key == "heading" else a - b
+        s[key] = (float(np.mean(x)), float(np.std(x)))
+    s["index_fluct"] = sum(s[k][1] for k, _ in CONTROLS) / len(CONTROLS)
+    return s
 
 
 def summary_line(case_name, d):

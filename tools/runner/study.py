@@ -184,7 +184,7 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
     if flow:
         figures.append(flow)
 
-    d = None
+    d = split = None
     skip = skip_seconds(coupling_duration)
     try:
         track = {m: tracking.tracking(h, skip) for m, h in histories.items()}
@@ -194,18 +194,19 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
         activity = {m: metrics.control_activity(h, skip) for m, h in histories.items()}
         if "one-way" in histories and "two-way" in histories:
             d = metrics.interaction(histories["two-way"], histories["one-way"], skip)
+            split = metrics.interaction_split(histories["two-way"], histories["one-way"], skip)
     except metrics.MetricError as e:
         # A window too short for the metrics (or a history they cannot read):
         # the figures and the modes' results stay; the report says why.
-        activity, d = {}, None
+        activity, d, split = {}, None, None
         metric_error = f"no metrics over the coupled window from {skip:g} s: {e}"
     else:
         metric_error = None
     report = report_text(name, case_path, out, modes, results, failures, d, activity, figures, flow,
-                         coupling_duration, skip, metric_error, track)
+                         coupling_duration, skip, metric_error, track, split)
     write_atomic(out / study_table.METRICS_FILE,
                  study_table.metrics_json(name, case_path, case_sha256(case_path), coupling_duration, skip,
-                                          results, failures, d, activity, track))
+                                          results, failures, d, activity, track, split))
     write_atomic(out / "report.md", report)
     print(f"rotorship: study report: {out / 'report.md'}", file=sys.stderr)
     for f in figures:
@@ -220,8 +221,19 @@ def run_study(case_path, name, modes, out, ranks, runner, airwake_dir, coupling_
     return 0 if not failures and not metric_error else 1
 
 
+def split_section(split):
+    """The D table split into a steady offset and a part that changes in time (metrics.interaction_split)."""
+    keys = [k for k, _ in metrics.CONTROLS + metrics.STATES]
+    return ["Each D split into the mean of the difference (a steady offset: another trim) and its standard "
+            "deviation (the part that changes in time), D^2 = mean^2 + std^2; index_fluct_in is the mean of the "
+            "four controls' std.", "",
+            "| | " + " | ".join(keys) + " | index_fluct_in |", "|---" * (len(keys) + 2) + "|",
+            "| mean | " + " | ".join(f"{split[k][0]:+.4f}" for k in keys) + " | |",
+            "| std | " + " | ".join(f"{split[k][1]:.4f}" for k in keys) + f" | {split['index_fluct']:.4f} |", ""]
+
+
 def report_text(name, case_path, out, modes, results, failures, d, activity, figures, flow, duration, skip,
-                metric_error=None, track=None):
+                metric_error=None, track=None, split=None):
     L = [f"# Study: {name}", "",
          f"Case file `{case_path}` (SHA-256 {case_sha256(case_path)[:16]}), coupled duration {duration:g} s; "
          f"study folder `{out}`.", "",
@@ -239,6 +251,8 @@ def report_text(name, case_path, out, modes, results, failures, d, activity, fig
               "| D_heading (deg) | index_in (in) |", "|---|---|---|---|---|---|---|---|---|",
               f"| {d['lat']:.4f} | {d['lon']:.4f} | {d['coll']:.4f} | {d['ped']:.4f} | {d['alt']:.4f} "
               f"| {d['roll']:.4f} | {d['pitch']:.4f} | {d['heading']:.4f} | {d['index']:.4f} |", ""]
+        if split is not None:
+            L += split_section(split)
     elif metric_error:
         L += [f"No interaction metric: {metric_error}.", ""]
     else:

@@ -25,12 +25,14 @@ class StudyTableError(Exception):
     """A study folder whose metrics cannot be read: the message names it and what is missing."""
 
 
-def metrics_json(name, case_path, case_sha, duration, window_start, results, failures, d, activity, track=None):
+def metrics_json(name, case_path, case_sha, duration, window_start, results, failures, d, activity, track=None,
+                 split=None):
     """metrics.json's text. results: mode -> DONE marker (wall_s, finished);
     failures: mode -> {rc, log, error}; d: metrics.interaction or None;
     activity: mode -> metrics.control_activity (control -> (RMS rate, band power));
     track: mode -> tracking.tracking (None for a history without the reference
-    columns; the key "tracking" is absent from older files)."""
+    columns; the key "tracking" is absent from older files); split:
+    metrics.interaction_split or None (absent from older files)."""
     doc = {
         "format": FORMAT,
         "case": name,
@@ -44,6 +46,7 @@ def metrics_json(name, case_path, case_sha, duration, window_start, results, fai
         "activity": {m: {k: {"rate_rms_in_per_s": v[0], "band_power_in2_per_s2": v[1]} for k, v in a.items()}
                      for m, a in activity.items()},
         "tracking": track or {},
+        "interaction_split": split,
     }
     return json.dumps(doc, indent=1, sort_keys=True) + "\n"
 
@@ -83,17 +86,23 @@ def _two_way_horiz(doc):
     return _cell(tr["window"]["horiz_max_ft"], 3) if tr else "-"
 
 
+def _index_fluct(doc):
+    """index_fluct_in (metrics.interaction_split), or '-' (a metrics.json from before it)."""
+    split = doc.get("interaction_split")
+    return _cell(split["index_fluct"]) if split else "-"
+
+
 def table(folders):
     """The markdown table of the studies in `folders`, one row each; a study
     without both coupled modes has '-' in its D columns."""
     docs = [(Path(f), read_study(f)) for f in folders]
-    head = (["case", "coupled (s)", "window from (s)"] + [h for _, h in D_COLUMNS] +
+    head = (["case", "coupled (s)", "window from (s)"] + [h for _, h in D_COLUMNS] + ["index_fluct (in)"] +
             ["one-way wall (s)", "two-way wall (s)", "two-way max horiz err (ft)"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for _, doc in docs:
         d = doc["interaction"] or {}
         row = ([doc["case"], f"{doc['coupled_duration_s']:g}", f"{doc['window_start_s']:g}"] +
-               [_cell(d.get(k)) for k, _ in D_COLUMNS] + [_wall(doc, "one-way"), _wall(doc, "two-way"), _two_way_horiz(doc)])
+               [_cell(d.get(k)) for k, _ in D_COLUMNS] + [_index_fluct(doc)] + [_wall(doc, "one-way"), _wall(doc, "two-way"), _two_way_horiz(doc)])
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
     lines += [f"- {doc['case']}: `{folder}` (case file `{doc['case_file']}`, SHA-256 {doc['case_sha256'][:16]})"

@@ -49,6 +49,26 @@ class Rms(unittest.TestCase):
         self.assertAlmostEqual(d["ped"], 0.4 * math.sqrt(500 / 1001), places=10)
         self.assertAlmostEqual(d["index"], d["ped"] / 4, places=12)
 
+    def test_split_into_offset_and_fluctuation(self):
+        # c2 - c1 = -0.6 + B sin(...) over [2, 12] s (1001 samples, 5 whole periods and the closing
+        # zero): mean = -0.6 + 0 exactly (the sines sum to zero), std^2 = B^2 500/1001 - 0 and
+        # mean^2 + std^2 = D^2; index_fluct is the mean of the four controls' std.
+        t = np.arange(0, 12.0001, 0.01)
+        b = 0.3 * np.sin(2 * math.pi * 0.5 * t)
+        two, one = history(t, collective_in=4.4 - 0.6 + b), history(t, collective_in=np.full_like(t, 4.4))
+        s = metrics.interaction_split(two, one, 2.0)
+        d = metrics.interaction(two, one, 2.0)
+        self.assertAlmostEqual(s["coll"][0], -0.6, places=10)
+        self.assertAlmostEqual(s["coll"][1], 0.3 * math.sqrt(500 / 1001), places=10)
+        self.assertAlmostEqual(s["coll"][0] ** 2 + s["coll"][1] ** 2, d["coll"] ** 2, places=12)
+        self.assertEqual(s["lat"], (0.0, 0.0))
+        self.assertAlmostEqual(s["index_fluct"], s["coll"][1] / 4, places=12)
+        # heading: wrapped before the mean (359 against 1 deg is -2 deg, not 358)
+        h = metrics.interaction_split(history(t, heading_deg=np.full_like(t, 1.0)),
+                                      history(t, heading_deg=np.full_like(t, 359.0)), 2.0)
+        self.assertAlmostEqual(h["heading"][0], 2.0, places=9)
+        self.assertAlmostEqual(h["heading"][1], 0.0, places=9)
+
     def test_heading_wraps(self):
         t = np.arange(0, 4.0001, 0.05)
         d = metrics.interaction(history(t, heading_deg=np.full_like(t, 359.0)),

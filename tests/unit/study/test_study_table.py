@@ -21,13 +21,13 @@ def d_of(index):
             "alt": 1.5, "roll": 2.5, "pitch": 0.5, "heading": 1.25, "index": index}
 
 
-def write_study(folder, name, d, modes=("none", "one-way", "two-way"), failed=(), track=None):
+def write_study(folder, name, d, modes=("none", "one-way", "two-way"), failed=(), track=None, split=None):
     folder.mkdir(parents=True)
     results = {m: {"wall_s": 100.0 * (i + 1), "finished": "2026-12-17T09:00:00+00:00"} for i, m in enumerate(modes)}
     failures = {m: {"rc": 1, "log": str(folder / m / "run.log"), "error": "x"} for m in failed}
     activity = {m: {"lat": (0.5, 0.25)} for m in modes}
     text = study_table.metrics_json(name, folder / "case.yaml", "ab" * 32, 5.0, 2.0, results, failures, d,
-                                    activity, track)
+                                    activity, track, split)
     (folder / study_table.METRICS_FILE).write_text(text)
 
 
@@ -38,14 +38,27 @@ class Table(unittest.TestCase):
             write_study(a, "hangar-100ft", d_of(0.2))
             write_study(b, "hangar-50ft", d_of(0.4))
             lines = study_table.table([b, a]).splitlines()
-            self.assertEqual(lines[0].count("|"), 16)  # 15 columns
+            self.assertEqual(lines[0].count("|"), 17)  # 16 columns
             rows = [l.split("|")[1:-1] for l in lines[2:4]]
             self.assertEqual([r[0].strip() for r in rows], ["hangar-50ft", "hangar-100ft"])
             self.assertEqual(rows[0][11].strip(), "0.4000")  # index_in
             self.assertEqual(rows[1][3].strip(), "0.3000")  # D_lat = 0.2 + 0.1
             self.assertEqual(rows[1][7].strip(), "1.5000")  # D_alt
-            self.assertEqual([r.strip() for r in rows[0][12:14]], ["200", "300"])  # one-way, two-way walls
-            self.assertEqual(rows[0][14].strip(), "-")  # no tracking in these metrics
+            self.assertEqual(rows[0][12].strip(), "-")  # no interaction_split in these metrics
+            self.assertEqual([r.strip() for r in rows[0][13:15]], ["200", "300"])  # one-way, two-way walls
+            self.assertEqual(rows[0][15].strip(), "-")  # no tracking in these metrics
+
+    def test_index_fluct_from_the_split_and_a_dash_for_older_files(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = Path(tmp) / "a", Path(tmp) / "b"
+            split = {k: (0.5, 0.25) for k in ("lat", "lon", "coll", "ped", "alt", "roll", "pitch", "heading")}
+            split["index_fluct"] = 0.3125
+            write_study(a, "ship", d_of(0.2), split=split)
+            write_study(b, "older", d_of(0.2))
+            self.assertEqual(study_table.read_study(a)["interaction_split"]["coll"], [0.5, 0.25])
+            lines = study_table.table([a, b]).splitlines()
+            self.assertEqual(lines[0].split("|")[13].strip(), "index_fluct (in)")
+            self.assertEqual([l.split("|")[13].strip() for l in lines[2:4]], ["0.3125", "-"])
 
     def test_the_two_way_largest_horizontal_error_over_the_window_and_older_files_without_it(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -71,7 +84,7 @@ class Table(unittest.TestCase):
             write_study(a, "ship", None, modes=("none", "two-way"), failed=("one-way",))
             row = study_table.table([a]).splitlines()[2].split("|")[1:-1]
             self.assertEqual({c.strip() for c in row[3:12]}, {"-"})
-            self.assertEqual(row[12].strip(), "failed")
+            self.assertEqual(row[13].strip(), "failed")
 
     def test_a_folder_without_metrics_is_named_with_what_to_do(self):
         with tempfile.TemporaryDirectory() as tmp:
