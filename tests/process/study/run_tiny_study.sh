@@ -91,10 +91,17 @@ PY
 import re, sys
 table, last = open(sys.argv[1]).read().splitlines(), open(sys.argv[2]).read().strip().splitlines()[-1]
 index = re.search(r"index_in=(\S+)$", last).group(1)
-rows = [l.split("|")[1:-1] for l in table[2:4]]
-assert rows[0][0].strip() == "hangar-tiny-study" and rows[0][11].strip() == index, (rows[0], index)
-assert rows[1][12].strip() == "failed" and rows[1][11].strip() == "-", rows[1]
+head = [c.strip() for c in table[0].split("|")[1:-1]]
+col = {name: head.index(name) for name in ("case", "index_in (in)", "index_fluct (in)", "one-way wall (s)")}
+rows = [[c.strip() for c in l.split("|")[1:-1]] for l in table[2:4]]
+assert rows[0][col["case"]] == "hangar-tiny-study" and rows[0][col["index_in (in)"]] == index, (rows[0], index)
+assert rows[1][col["one-way wall (s)"]] == "failed" and rows[1][col["index_in (in)"]] == "-", rows[1]
 print(f"ok: tools/rotorship compare: index_in {index} as the report's, the failed study's one-way shown failed")
+import json, pathlib
+split = json.loads((pathlib.Path(sys.argv[1]).parent / "study" / "metrics.json").read_text())["interaction_split"]
+fluct = sum(split[k][1] for k in ("lat", "lon", "coll", "ped")) / 4
+assert abs(split["index_fluct"] - fluct) < 1e-12 and rows[0][col["index_fluct (in)"]] == f"{fluct:.4f}", (rows[0], fluct)
+print(f"ok: tools/rotorship compare: index_fluct {fluct:.4f} in as metrics.json's split")
 PY
 
 # 5. The pilot's reference: every mode's history.csv carries the case's hover point (flightsim.initial), and
