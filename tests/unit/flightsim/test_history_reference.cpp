@@ -23,31 +23,17 @@
 #include "flightsim/io/approach_keys.hpp"
 #include "flightsim/io/flightsim_keys.hpp"
 #include "flightsim/io/history_writer.hpp"
+#include "tests/unit/flightsim/csv_rows.hpp"
 #include "flightsim/model/state.hpp"
 #include "flightsim/pilot/pilot_model.hpp"
 
 using namespace rotorship::flightsim;
 namespace un = rotorship::units;
+using rotorship::flightsim::test::read_csv_rows;
 namespace cf = rotorship::casefile;
 
 namespace {
 
-/// The reference columns of a history.csv, one map per row.
-std::vector<std::map<std::string, double>> read_rows(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) names.push_back(cell);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, double> row;
-    std::size_t i = 0;
-    for (std::stringstream ss(line); std::getline(ss, cell, ',');) row[names.at(i++)] = std::stod(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 /// Writes rows every `dt` s over [0, duration] with the pilot's reference, as the
 /// flight loop does, and reads them back. The aircraft state is level at the
@@ -67,7 +53,7 @@ std::vector<std::map<std::string, double>> history_of(const FlightsimCase& c, do
     }
     w.close();
   }
-  auto rows = read_rows(dir / "history.csv");
+  auto rows = read_csv_rows(dir / "history.csv");
   std::filesystem::remove_all(dir);
   return rows;
 }

@@ -17,30 +17,16 @@
 
 #include "coupling/units/units.hpp"
 #include "flightsim/io/history_writer.hpp"
+#include "tests/unit/flightsim/csv_rows.hpp"
 #include "flightsim/model/uh60a_model.hpp"
 #include "flightsim/trim/trim.hpp"
 
 using namespace rotorship::flightsim;
 namespace un = rotorship::units;
+using rotorship::flightsim::test::read_csv_rows;
 
 namespace {
 
-/// The rows of a CSV file as column name -> values.
-std::vector<std::map<std::string, double>> read_rows(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) names.push_back(cell);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, double> row;
-    std::size_t i = 0;
-    for (std::stringstream ss(line); std::getline(ss, cell, ',');) row[names.at(i++)] = std::stod(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 /// Body-to-Earth rotation of the 3-2-1 Euler angles, C = Rz(psi) Ry(theta) Rx(phi),
 /// written out here rather than taken from the model.
@@ -91,7 +77,7 @@ TEST_CASE("flightsim: history.csv's hub columns are the CG plus the body-to-Eart
     }
     w.close();
   }
-  const auto rows = read_rows(dir / "history.csv");
+  const auto rows = read_csv_rows(dir / "history.csv");
   std::filesystem::remove_all(dir);
   REQUIRE(rows.size() == states.size());
   // The columns' fourth decimal: half a unit in the CG's and the hub's value each.
